@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(dvlc VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+option(DVLC_ASAN "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DVLC_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+if(DVLC_ASAN)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+include(cmake/Dependencies.cmake)
+include(cmake/DvlcTargets.cmake)
+
+enable_testing()
+
+add_subdirectory(hal)
+add_subdirectory(drivers)
+add_subdirectory(sim_hal)
+add_subdirectory(onboard)
+add_subdirectory(tools)
+add_subdirectory(tests)
+
+install(DIRECTORY prompts/ DESTINATION share/dvlc/prompts)
+install(DIRECTORY config/ DESTINATION share/dvlc/config)

@@ -1,0 +1,44 @@
+# dvlc: the two commands of README.md are `make demo` and `make test`.
+SHELL := /bin/bash
+BUILD ?= build
+JOBS ?= $(shell nproc)
+PACKAGES := $(shell grep -v '^\#' tools/debian-packages.txt)
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+CTEST_ARGS ?=
+
+.PHONY: deps build demo test test-asan fuzz install clean bench
+
+# Install the Debian packages that are missing (apt-get update first).
+deps:
+	@missing=$$(for p in $(PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "make deps: installing:" $$missing; \
+	  $(SUDO) apt-get update && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y --no-install-recommends $$missing; \
+	else echo "make deps: all $(words $(PACKAGES)) packages present"; fi
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j$(JOBS)
+
+demo: build
+	$(BUILD)/bin/dvlc demo --out out/demo
+
+test: build
+	cd $(BUILD) && ctest -LE 'bench' --output-on-failure -j$(JOBS) $(CTEST_ARGS)
+
+bench: build
+	cd $(BUILD) && ctest -L bench --output-on-failure -V
+
+test-asan: deps
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DDVLC_ASAN=ON
+	cmake --build build-asan -j$(JOBS)
+	cd build-asan && ctest -L unit --output-on-failure -j$(JOBS)
+
+install: build
+	cmake --install $(BUILD) --prefix $${PREFIX:-/usr/local} $${DESTDIR:+--prefix $$DESTDIR/usr/local}
+
+clean:
+	rm -rf $(BUILD) build-asan

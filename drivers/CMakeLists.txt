@@ -1,0 +1,6 @@
+add_subdirectory(can)
+add_subdirectory(canopen)
+add_subdirectory(base)
+add_subdirectory(arm)
+add_subdirectory(lidar)
+add_subdirectory(camera)

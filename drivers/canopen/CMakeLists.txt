@@ -1,0 +1,1 @@
+dvlc_library(NAME dvlc_drivers_canopen PUBLIC_DEPS dvlc_drivers_can)

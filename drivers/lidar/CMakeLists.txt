@@ -1,0 +1,1 @@
+dvlc_library(NAME dvlc_drivers_lidar PUBLIC_DEPS dvlc_hal)

@@ -1,0 +1,1 @@
+dvlc_library(NAME dvlc_hal)

@@ -1,0 +1,8 @@
+add_subdirectory(mapping)
+add_subdirectory(exploration)
+add_subdirectory(planning)
+add_subdirectory(perception)
+add_subdirectory(reasoning)
+add_subdirectory(team)
+add_subdirectory(agent)
+add_subdirectory(daemon)

@@ -1,0 +1,1 @@
+dvlc_library(NAME dvlc_onboard_agent PUBLIC_DEPS dvlc_onboard_mapping dvlc_onboard_exploration dvlc_onboard_planning dvlc_onboard_perception dvlc_onboard_reasoning dvlc_onboard_team)

@@ -1,0 +1,1 @@
+dvlc_library(NAME dvlc_onboard_daemon PUBLIC_DEPS dvlc_onboard_agent yaml-cpp)

@@ -1,0 +1,1 @@
+dvlc_library(NAME dvlc_onboard_exploration PUBLIC_DEPS dvlc_onboard_mapping)

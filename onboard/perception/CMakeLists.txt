@@ -1,0 +1,1 @@
+dvlc_library(NAME dvlc_onboard_perception PUBLIC_DEPS dvlc_onboard_mapping PRIVATE_DEPS dvlc_pcl)

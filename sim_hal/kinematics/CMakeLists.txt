@@ -1,0 +1,1 @@
+dvlc_library(NAME dvlc_sim_kinematics PUBLIC_DEPS dvlc_sim_world)

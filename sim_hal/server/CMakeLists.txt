@@ -1,0 +1,1 @@
+# dvlc-world server sources (added with the DDS issue).

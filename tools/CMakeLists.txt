@@ -1,0 +1,7 @@
+# Command-line programs. Each tools/<name>/ folder builds one binary into build/bin.
+file(GLOB _tool_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
+foreach(_d ${_tool_dirs})
+  if(IS_DIRECTORY ${_d} AND EXISTS ${_d}/CMakeLists.txt)
+    add_subdirectory(${_d})
+  endif()
+endforeach()
