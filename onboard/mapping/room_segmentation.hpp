@@ -1,0 +1,44 @@
+#pragma once
+// Morphological room segmentation of the explored map (OpenCV inside the
+// .cpp): free space is eroded until narrow passages (doorways) part, the
+// remaining blobs are the room seeds, and every free cell is given the label
+// of the nearest seed it reaches. Each region keeps the scene description
+// nearest to it.
+#include <string>
+#include <vector>
+
+#include "onboard/mapping/grid_map.hpp"
+
+namespace dvlc::onboard {
+
+struct RoomSegConfig {
+  double door_width = 1.2;   // passages narrower than this split regions (m)
+  double min_room_area = 3.0;  // m^2; smaller blobs are not rooms
+};
+
+struct RoomRegion {
+  int id = 0;
+  int min_x = 0, min_y = 0, max_x = 0, max_y = 0;  // bounding rectangle, cells
+  hal::Vec2 centroid;  // world
+  double area_m2 = 0;
+  std::string description;  // nearest scene description, "" if none
+  std::string area_type;    // classification (Unknown until classified)
+};
+
+struct RoomSegmentation {
+  std::vector<RoomRegion> rooms;
+  std::vector<int> labels;  // per grid cell: room id, or -1
+  int label_at(const GridMap& g, CellIndex c) const { return g.in_bounds(c) ? labels[g.index(c)] : -1; }
+};
+
+RoomSegmentation segment_rooms(const GridMap& map, const RoomSegConfig& cfg);
+
+// Gives every room the description whose position is nearest to it (within
+// the room, or the closest room when none is inside).
+struct PlacedDescription {
+  hal::Vec2 position;
+  std::string description;
+};
+void attach_descriptions(const GridMap& map, RoomSegmentation& seg, const std::vector<PlacedDescription>& d);
+
+}  // namespace dvlc::onboard

@@ -1,0 +1,43 @@
+#pragma once
+// A* on the robot's grid, with obstacles inflated by the body's radius.
+// 8-connected, octile heuristic (admissible and consistent), so the path is
+// optimal on the inflated grid.
+#include <optional>
+#include <vector>
+
+#include "onboard/mapping/grid_map.hpp"
+
+namespace dvlc::onboard {
+
+struct AstarConfig {
+  double inflation_radius = 0.35;  // body radius plus margin (m)
+  bool unknown_is_free = true;     // plan through unknown space (optimistic)
+  double unknown_cost = 2.0;       // multiplier for steps into unknown cells
+  size_t max_expansions = 400000;
+};
+
+struct GridPath {
+  std::vector<hal::Vec2> points;  // world, start to goal
+  double length = 0;              // metres
+  double cost = 0;
+};
+
+class Astar {
+ public:
+  explicit Astar(const AstarConfig& cfg) : cfg_(cfg) {}
+  // Returns nothing when no path exists. A goal inside an inflated obstacle is
+  // moved to the nearest free cell within 1 m first.
+  std::optional<GridPath> plan(const GridMap& map, hal::Vec2 from, hal::Vec2 to);
+  size_t last_expansions() const { return expansions_; }
+
+ private:
+  AstarConfig cfg_;
+  size_t expansions_ = 0;
+  std::vector<uint8_t> inflated_;  // reused between calls
+};
+
+// Removes intermediate points that are in line of sight of each other on the
+// inflated grid.
+std::vector<hal::Vec2> shortcut_path(const GridMap& map, const std::vector<hal::Vec2>& path, double radius);
+
+}  // namespace dvlc::onboard

@@ -1,0 +1,103 @@
+#pragma once
+// The structured updates robots exchange (the paper's C_{i,t}): task status,
+// map deltas, positions, candidates, selected goals, assistance requests,
+// plus the allocation dialogue and termination. Never raw images or clouds.
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "hal/types.hpp"
+
+namespace dvlc::onboard {
+
+struct MissionMsg {
+  std::string instruction;
+  int leader = 0;
+};
+struct AllocationProposal {
+  int round = 0;
+  std::string task_assign;
+};
+struct AllocationReview {
+  int round = 0;
+  bool task_done = true;
+  std::string feedback;
+};
+struct AllocationAccepted {
+  std::string task_assign;
+  std::vector<std::string> subtasks;
+};
+struct RobotStateMsg {
+  hal::Pose pose;
+  std::string mode;  // explore | execute | request | assist | idle | done
+  bool has_goal = false;
+  hal::Vec2 goal;
+  int steps = 0;
+};
+// Cells that changed since the sender's last delta: run-length encoded over
+// the grid's cell index (value 1 free, 2 occupied).
+struct MapDeltaMsg {
+  uint32_t first_index = 0;
+  std::vector<uint8_t> rle;  // pairs (run length varint, value)
+  uint32_t cell_count = 0;
+};
+struct CandidateInfo {
+  hal::Vec2 position;
+  bool semantic = false;
+  std::string label;  // semantic candidates: "door", "closed door", an object
+};
+struct CandidatesMsg {
+  std::vector<CandidateInfo> candidates;
+};
+struct GoalMsg {
+  bool active = false;
+  hal::Vec2 goal;
+};
+struct SceneMsg {  // short scene description at a place (for room labels)
+  hal::Vec2 position;
+  std::string description;
+  std::vector<std::string> objects;  // "name,x,y"
+};
+// A task-relevant discovery or action (the key action history).
+struct DiscoveryMsg {
+  std::string statement;
+  std::string target;      // object class or room type found ("" for actions)
+  bool is_room = false;
+  hal::Vec2 position;
+};
+struct AssistRequestMsg {
+  uint32_t request_id = 0;
+  std::string target;      // "closed door", an object
+  hal::Vec2 position;
+  hal::Vec2 approach;      // where the helper should stand
+  std::string capability;  // open_door, pick_up
+  int preferred_robot = -1;
+};
+struct AssistAcceptMsg {
+  uint32_t request_id = 0;
+  int requester = 0;
+};
+struct AssistDoneMsg {
+  uint32_t request_id = 0;
+  int requester = 0;
+  bool success = true;
+};
+struct TerminationMsg {
+  std::string reason;
+};
+
+using TeamMessage = std::variant<MissionMsg, AllocationProposal, AllocationReview, AllocationAccepted, RobotStateMsg,
+                                 MapDeltaMsg, CandidatesMsg, GoalMsg, SceneMsg, DiscoveryMsg, AssistRequestMsg,
+                                 AssistAcceptMsg, AssistDoneMsg, TerminationMsg>;
+
+const char* message_kind(const TeamMessage& m);
+
+struct Envelope {
+  int sender = 0;
+  uint64_t seq = 0;
+  hal::Time sent{0};
+  TeamMessage body;
+};
+
+}  // namespace dvlc::onboard
