@@ -18,7 +18,7 @@ class MemoryTeamBus {
  public:
   MemoryTeamBus(const hal::Clock& clock, hal::Duration latency, double loss, uint64_t seed);
   void attach(int robot);
-  void post(int sender, TeamMessage msg);
+  void post(int sender, TeamMessage msg, uint32_t wire_bytes);
   std::optional<Envelope> take(int receiver);
   void set_latency(hal::Duration d) { latency_ = d; }
   void set_loss(double p) { loss_ = p; }

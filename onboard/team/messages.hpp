@@ -97,6 +97,7 @@ struct Envelope {
   int sender = 0;
   uint64_t seq = 0;
   hal::Time sent{0};
+  uint32_t wire_bytes = 0;  // encoded size, as counted by the link
   TeamMessage body;
 };
 

@@ -1,0 +1,62 @@
+#include <gtest/gtest.h>
+
+#include "onboard/team/team_codec.hpp"
+#include "onboard/team/team_link.hpp"
+
+using namespace dvlc::onboard;
+
+namespace {
+TeamMessage round_trip(const TeamMessage& m) {
+  const auto bytes = encode_message(m);
+  std::string err;
+  auto back = decode_message(bytes, &err);
+  EXPECT_TRUE(back.has_value()) << err;
+  return back.value_or(TerminationMsg{"decode failed"});
+}
+}  // namespace
+
+TEST(TeamCodec, EveryKindRoundTrips) {
+  auto a = std::get<AssistRequestMsg>(round_trip(AssistRequestMsg{7, "closed door", {8.0, 6.7}, {9.0, 6.7}, "open_door", 2}));
+  EXPECT_EQ(a.request_id, 7u);
+  EXPECT_EQ(a.target, "closed door");
+  EXPECT_DOUBLE_EQ(a.position.y, 6.7);
+  EXPECT_EQ(a.preferred_robot, 2);
+
+  RobotStateMsg s;
+  s.pose = {1, 2, 1.5, 0.3};
+  s.mode = "explore";
+  s.has_goal = true;
+  s.goal = {4, 5};
+  s.steps = 3;
+  auto s2 = std::get<RobotStateMsg>(round_trip(s));
+  EXPECT_EQ(s2.mode, "explore");
+  EXPECT_TRUE(s2.has_goal);
+  EXPECT_DOUBLE_EQ(s2.goal.x, 4);
+  EXPECT_DOUBLE_EQ(s2.pose.z, 1.5);
+
+  MapDeltaMsg d;
+  d.first_index = 10;
+  d.cell_count = 300;
+  d.rle.assign(600, 1);
+  auto d2 = std::get<MapDeltaMsg>(round_trip(d));
+  EXPECT_EQ(d2.rle, d.rle);
+  EXPECT_EQ(d2.cell_count, 300u);
+  EXPECT_LT(encoded_size(d), 100u) << "runs of equal bytes must compress";
+
+  auto f = std::get<DiscoveryMsg>(round_trip(DiscoveryMsg{"found clock at (3.1, 4.0)", "clock", false, {3.1, 4.0}}));
+  EXPECT_EQ(f.target, "clock");
+  auto c = std::get<CandidatesMsg>(round_trip(CandidatesMsg{{{{1, 2}, true, "door"}, {{3, 4}, false, ""}}}));
+  ASSERT_EQ(c.candidates.size(), 2u);
+  EXPECT_TRUE(c.candidates[0].semantic);
+  EXPECT_EQ(std::get<AllocationReview>(round_trip(AllocationReview{2, false, "no arm"})).feedback, "no arm");
+  EXPECT_EQ(std::string(message_kind(TerminationMsg{})), "termination");
+}
+
+TEST(TeamCodec, GarbageIsRejectedNotThrown) {
+  std::string err;
+  EXPECT_FALSE(decode_message({0xff, 0x00, 0x13}, &err).has_value());
+  EXPECT_FALSE(err.empty());
+  auto bytes = encode_message(GoalMsg{true, {1, 2}});
+  bytes.resize(bytes.size() / 2);
+  EXPECT_FALSE(decode_message(bytes).has_value());
+}
