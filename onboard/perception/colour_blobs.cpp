@@ -1,0 +1,136 @@
+// Blobs of reserved colours in a camera image, and the closed-door check.
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+
+#include "onboard/perception/image_analysis.hpp"
+#include "onboard/perception/pixel_components.hpp"
+
+namespace dvlc::onboard {
+
+namespace {
+
+// Palette entry: a class colour or one of the three door colours.
+struct PaletteEntry {
+  hal::Rgb colour;
+  const hal::ObjectClass* cls = nullptr;
+  std::string name;
+};
+
+const std::vector<PaletteEntry>& palette() {
+  static const std::vector<PaletteEntry> entries = [] {
+    std::vector<PaletteEntry> p;
+    for (const auto& c : hal::object_classes()) p.push_back({c.colour, &c, std::string(c.name)});
+    p.push_back({hal::kClosedDoorColour, nullptr, "closed door"});
+    p.push_back({hal::kDoorHandleColour, nullptr, "door handle"});
+    p.push_back({hal::kOpenDoorColour, nullptr, "open door"});
+    return p;
+  }();
+  return entries;
+}
+
+int channel_distance(hal::Rgb a, hal::Rgb b) {
+  return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+}
+
+// The smallest max-min spread of any palette colour: a pixel whose spread is
+// much lower cannot be within tolerance of a reserved colour.
+int min_palette_spread() {
+  static const int spread = [] {
+    int s = 255;
+    for (const auto& e : palette()) {
+      const auto& c = e.colour;
+      s = std::min(s, std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b}));
+    }
+    return s;
+  }();
+  return spread;
+}
+
+// Per-pixel palette index (nearest within tolerance), -1 for none.
+std::vector<int16_t> label_pixels(const hal::Image& img, int tolerance) {
+  const auto& pal = palette();
+  const int reject_below = min_palette_spread() - 2 * tolerance;
+  std::vector<int16_t> labels(static_cast<size_t>(img.width) * img.height, -1);
+  hal::Rgb last{0, 0, 0};
+  int16_t last_label = -1;
+  bool have_last = false;
+  for (size_t i = 0; i < labels.size(); ++i) {
+    const uint8_t* p = img.rgb.data() + 3 * i;
+    const hal::Rgb c{p[0], p[1], p[2]};
+    if (have_last && c == last) {
+      labels[i] = last_label;
+      continue;
+    }
+    int16_t best = -1;
+    const int spread = std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b});
+    if (spread >= reject_below) {
+      int best_d = tolerance + 1;
+      for (size_t k = 0; k < pal.size(); ++k) {
+        const int d = channel_distance(c, pal[k].colour);
+        if (d < best_d) {
+          best_d = d;
+          best = static_cast<int16_t>(k);
+        }
+      }
+    }
+    labels[i] = best;
+    last = c;
+    last_label = best;
+    have_last = true;
+  }
+  return labels;
+}
+
+BoundingBox to_box(const PixelComponent& c) { return {c.u_min, c.v_min, c.u_max + 1, c.v_max + 1}; }
+
+bool valid_image(const hal::Image& img) {
+  return !img.empty() && img.width > 0 && img.height > 0 &&
+         img.rgb.size() >= static_cast<size_t>(img.width) * img.height * 3;
+}
+
+}  // namespace
+
+std::vector<ColourBlob> find_colour_blobs(const hal::Image& img, int min_pixels, int tolerance) {
+  std::vector<ColourBlob> blobs;
+  if (!valid_image(img)) return blobs;
+  const auto labels = label_pixels(img, tolerance);
+  const auto comps = label_components(labels, img.width, img.height, kBlobMaxGap, std::max(1, min_pixels));
+  const auto& pal = palette();
+  for (const auto& c : comps) {
+    const auto& e = pal[static_cast<size_t>(c.label)];
+    blobs.push_back({e.cls, e.name, to_box(c), c.pixels});
+  }
+  std::stable_sort(blobs.begin(), blobs.end(), [](const ColourBlob& a, const ColourBlob& b) {
+    if (a.pixels != b.pixels) return a.pixels > b.pixels;
+    if (a.box.y_min != b.box.y_min) return a.box.y_min < b.box.y_min;
+    return a.box.x_min < b.box.x_min;
+  });
+  return blobs;
+}
+
+std::optional<DoorSighting> find_closed_door(const hal::Image& img, int min_pixels) {
+  const auto blobs = find_colour_blobs(img, 1);
+  std::optional<DoorSighting> best;
+  for (const auto& b : blobs) {
+    if (b.name != "closed door" || b.pixels < min_pixels) continue;
+    if (b.box.height() < b.box.width()) continue;  // a doorway is taller than wide
+    if (!best || b.pixels > best->pixels) best = DoorSighting{b.box, std::nullopt, b.pixels};
+  }
+  if (!best) return best;
+  // The handle: the largest handle blob whose centre lies inside the panel's box.
+  int handle_pixels = 0;
+  for (const auto& b : blobs) {
+    if (b.name != "door handle") continue;
+    const int cu2 = b.box.x_min + b.box.x_max, cv2 = b.box.y_min + b.box.y_max;  // twice the centre
+    const auto& p = best->panel;
+    if (cu2 < 2 * p.x_min || cu2 > 2 * p.x_max || cv2 < 2 * p.y_min || cv2 > 2 * p.y_max) continue;
+    if (b.pixels > handle_pixels) {
+      handle_pixels = b.pixels;
+      best->handle = b.box;
+    }
+  }
+  return best;
+}
+
+}  // namespace dvlc::onboard

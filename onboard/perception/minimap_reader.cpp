@@ -1,0 +1,159 @@
+// Reading the mini-map legend back from its pixels, and geodesic pixel
+// distances over its explored space.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdlib>
+
+#include "onboard/mapping/minimap_legend.hpp"
+#include "onboard/perception/image_analysis.hpp"
+#include "onboard/perception/pixel_components.hpp"
+
+namespace dvlc::onboard {
+
+namespace {
+
+// Labels of the mini-map label image: candidate ids are 0..kMaxCandidateId,
+// the marker kinds come after.
+constexpr int16_t kLabelSelf = minimap::kMaxCandidateId + 1;
+constexpr int16_t kLabelTeammate = kLabelSelf + 1;
+constexpr int16_t kLabelTeammateTarget = kLabelSelf + 2;
+constexpr int16_t kLabelSelfTarget = kLabelSelf + 3;
+
+bool near(hal::Rgb a, hal::Rgb b, int tol) {
+  return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
+}
+
+hal::Rgb pixel(const hal::Image& img, size_t i) {
+  const uint8_t* p = img.rgb.data() + 3 * i;
+  return {p[0], p[1], p[2]};
+}
+
+int16_t minimap_label(hal::Rgb c) {
+  if (minimap::is_candidate_pixel(c)) return c.r;
+  if (near(c, minimap::kSelf, kMinimapTolerance)) return kLabelSelf;
+  if (near(c, minimap::kTeammate, kMinimapTolerance)) return kLabelTeammate;
+  if (near(c, minimap::kTeammateTarget, kMinimapTolerance)) return kLabelTeammateTarget;
+  if (near(c, minimap::kSelfTarget, kMinimapTolerance)) return kLabelSelfTarget;
+  return -1;
+}
+
+bool valid_image(const hal::Image& img) {
+  return !img.empty() && img.rgb.size() >= static_cast<size_t>(img.width) * img.height * 3;
+}
+
+MinimapReading::Mark mark_of(const PixelComponent& c, int id) {
+  return {id, static_cast<int>(std::lround(c.centre_u())), static_cast<int>(std::lround(c.centre_v()))};
+}
+
+bool top_left_first(const MinimapReading::Mark& a, const MinimapReading::Mark& b) {
+  return a.v != b.v ? a.v < b.v : a.u < b.u;
+}
+
+}  // namespace
+
+MinimapReading read_minimap(const hal::Image& img) {
+  MinimapReading out;
+  if (!valid_image(img)) return out;
+  const size_t n = static_cast<size_t>(img.width) * img.height;
+  std::vector<int16_t> labels(n);
+  for (size_t i = 0; i < n; ++i) labels[i] = minimap_label(pixel(img, i));
+  // Digits over a square and crosses over a circle leave gaps of a few pixels.
+  const auto comps = label_components(labels, img.width, img.height, kBlobMaxGap, kMinimapMinPixels);
+
+  // Candidates: per id, the largest component plus any other component of
+  // the same id within one square's size of it (a square cut by its digits).
+  std::array<int, minimap::kMaxCandidateId + 1> largest;
+  largest.fill(-1);
+  for (size_t k = 0; k < comps.size(); ++k) {
+    const int l = comps[k].label;
+    if (l > minimap::kMaxCandidateId) continue;
+    if (largest[l] < 0 || comps[k].pixels > comps[largest[l]].pixels) largest[l] = static_cast<int>(k);
+  }
+  const int reach = 2 * minimap::kCandidateHalfSize + 1;
+  for (int id = 0; id <= minimap::kMaxCandidateId; ++id) {
+    if (largest[id] < 0) continue;
+    PixelComponent box = comps[largest[id]];
+    for (const auto& c : comps) {
+      if (c.label != id) continue;
+      if (std::abs(c.centre_u() - comps[largest[id]].centre_u()) > reach ||
+          std::abs(c.centre_v() - comps[largest[id]].centre_v()) > reach)
+        continue;
+      box.u_min = std::min(box.u_min, c.u_min);
+      box.v_min = std::min(box.v_min, c.v_min);
+      box.u_max = std::max(box.u_max, c.u_max);
+      box.v_max = std::max(box.v_max, c.v_max);
+    }
+    out.candidates.push_back(mark_of(box, id));
+  }
+
+  const PixelComponent* self = nullptr;
+  const PixelComponent* self_target = nullptr;
+  for (const auto& c : comps) {
+    if (c.label == kLabelSelf && (!self || c.pixels > self->pixels)) self = &c;
+    if (c.label == kLabelSelfTarget && (!self_target || c.pixels > self_target->pixels)) self_target = &c;
+    if (c.label == kLabelTeammate) out.teammates.push_back(mark_of(c, -1));
+    if (c.label == kLabelTeammateTarget) out.teammate_targets.push_back(mark_of(c, -1));
+  }
+  if (self) out.self = mark_of(*self, -1);
+  if (self_target) out.self_target = mark_of(*self_target, -1);
+  std::sort(out.teammates.begin(), out.teammates.end(), top_left_first);
+  std::sort(out.teammate_targets.begin(), out.teammate_targets.end(), top_left_first);
+  return out;
+}
+
+std::vector<float> pixel_distances(const hal::Image& img, int u0, int v0) {
+  const int w = img.width, h = img.height;
+  std::vector<float> dist(valid_image(img) ? static_cast<size_t>(w) * h : 0, -1.0f);
+  if (dist.empty() || u0 < 0 || v0 < 0 || u0 >= w || v0 >= h) return dist;
+
+  std::vector<uint8_t> passable(dist.size());
+  for (size_t i = 0; i < dist.size(); ++i) {
+    const hal::Rgb c = pixel(img, i);
+    passable[i] = near(c, minimap::kExplored, kMinimapTolerance) || minimap_label(c) >= 0;
+  }
+  const size_t start = static_cast<size_t>(v0) * w + u0;
+  passable[start] = 1;
+
+  // Dijkstra with buckets one pixel wide: every edge costs >= 1, so a node
+  // popped from bucket k cannot be improved by another node of bucket k and
+  // each bucket is final when it is processed. Edges cost < 2, so three
+  // rotating buckets suffice. Stale entries are skipped.
+  constexpr float kDiag = 1.41421356f;
+  std::array<std::vector<int>, 3> buckets;
+  std::vector<float> best(dist.size(), INFINITY);
+  best[start] = 0;
+  buckets[0].push_back(static_cast<int>(start));
+  size_t pending = 1;
+  static constexpr std::array<std::array<int, 2>, 8> kSteps{
+      {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}}};
+  for (long k = 0; pending > 0; ++k) {
+    auto& bucket = buckets[k % 3];
+    for (size_t q = 0; q < bucket.size(); ++q) {
+      const int p = bucket[q];
+      --pending;
+      const float d = best[p];
+      if (dist[p] >= 0 || static_cast<long>(d) != k) continue;  // settled already, or stale
+      dist[p] = d;
+      const int u = p % w, v = p / w;
+      for (const auto& s : kSteps) {
+        const int uu = u + s[0], vv = v + s[1];
+        if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
+        const int np = vv * w + uu;
+        if (!passable[np] || dist[np] >= 0) continue;
+        const bool diagonal = s[0] != 0 && s[1] != 0;
+        if (diagonal && !passable[v * w + uu] && !passable[vv * w + u]) continue;
+        const float nd = d + (diagonal ? kDiag : 1.0f);
+        if (nd < best[np]) {
+          best[np] = nd;
+          buckets[static_cast<long>(nd) % 3].push_back(np);
+          ++pending;
+        }
+      }
+    }
+    bucket.clear();
+  }
+  return dist;
+}
+
+}  // namespace dvlc::onboard
