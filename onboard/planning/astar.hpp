@@ -2,6 +2,7 @@
 // A* on the robot's grid, with obstacles inflated by the body's radius.
 // 8-connected, octile heuristic (admissible and consistent), so the path is
 // optimal on the inflated grid.
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -35,6 +36,17 @@ class Astar {
   size_t expansions_ = 0;
   std::vector<uint8_t> inflated_;  // reused between calls
 };
+
+// Cell classes of an inflated grid (row-major, like GridMap::cells()).
+constexpr uint8_t kInflatedFree = 0, kInflatedUnknown = 1, kInflatedBlocked = 2;
+
+// Cells whose centre is within `radius` of an occupied cell centre, and
+// occupied cells, are blocked; unknown cells are kInflatedUnknown when
+// unknown_is_free, else blocked.
+void inflate_grid(const GridMap& map, double radius, bool unknown_is_free, std::vector<uint8_t>& out);
+// Every cell along the segment a-b (sampled at half a cell) is in the map
+// and not blocked on `grid` (from inflate_grid).
+bool segment_clear(const GridMap& map, const std::vector<uint8_t>& grid, hal::Vec2 a, hal::Vec2 b);
 
 // Removes intermediate points that are in line of sight of each other on the
 // inflated grid.

@@ -1,0 +1,182 @@
+#include "onboard/planning/astar.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "onboard/planning/distance_field.hpp"
+
+namespace dvlc::onboard {
+namespace {
+
+constexpr uint8_t kFree = kInflatedFree, kUnknown = kInflatedUnknown, kBlocked = kInflatedBlocked;
+constexpr double kSqrt2 = 1.4142135623730951;
+constexpr double kSnapRadius = 1.0;  // m
+
+struct Node {
+  double f;
+  double h;
+  uint32_t idx;
+  // Min-heap on f, ties broken towards the goal (smaller h), then by index.
+  bool operator<(const Node& o) const {
+    if (f != o.f) return f > o.f;
+    if (h != o.h) return h > o.h;
+    return idx > o.idx;
+  }
+};
+
+double octile(int dx, int dy) {
+  dx = std::abs(dx);
+  dy = std::abs(dy);
+  return (std::max(dx, dy) - std::min(dx, dy)) + kSqrt2 * std::min(dx, dy);
+}
+
+}  // namespace
+
+void inflate_grid(const GridMap& map, double radius, bool unknown_is_free, std::vector<uint8_t>& out) {
+  DistanceField df;
+  df.build(map, false);
+  out.assign(static_cast<size_t>(map.width()) * map.height(), kFree);
+  for (int y = 0; y < map.height(); ++y)
+    for (int x = 0; x < map.width(); ++x) {
+      const CellIndex c{x, y};
+      const size_t i = map.index(c);
+      const Cell cell = map.cells()[i];
+      if (cell == Cell::Occupied || df.at_cell(c) <= radius)
+        out[i] = kBlocked;
+      else if (cell == Cell::Unknown)
+        out[i] = unknown_is_free ? kUnknown : kBlocked;
+    }
+}
+
+// Nearest traversable cell to c within max_dist; ties go to the cell nearer
+// `prefer` (the other end of the route).
+static std::optional<CellIndex> nearest_traversable(const GridMap& map, const std::vector<uint8_t>& grid, CellIndex c,
+                                                    double max_dist, CellIndex prefer) {
+  if (map.in_bounds(c) && grid[map.index(c)] != kBlocked) return c;
+  const int r = static_cast<int>(std::ceil(max_dist / map.resolution()));
+  std::optional<CellIndex> best;
+  double best_d2 = 1e18, best_p2 = 1e18;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      const CellIndex n{c.x + dx, c.y + dy};
+      if (!map.in_bounds(n) || grid[map.index(n)] == kBlocked) continue;
+      const double d2 = double(dx) * dx + double(dy) * dy;
+      if (d2 * map.resolution() * map.resolution() > max_dist * max_dist + 1e-9) continue;
+      const double p2 = double(n.x - prefer.x) * (n.x - prefer.x) + double(n.y - prefer.y) * (n.y - prefer.y);
+      if (d2 < best_d2 || (d2 == best_d2 && p2 < best_p2)) {
+        best_d2 = d2;
+        best_p2 = p2;
+        best = n;
+      }
+    }
+  return best;
+}
+
+std::optional<GridPath> Astar::plan(const GridMap& map, hal::Vec2 from, hal::Vec2 to) {
+  expansions_ = 0;
+  inflate_grid(map, cfg_.inflation_radius, cfg_.unknown_is_free, inflated_);
+  const CellIndex from_c = map.to_cell(from.x, from.y), to_c = map.to_cell(to.x, to.y);
+  const auto start = nearest_traversable(map, inflated_, from_c, kSnapRadius, to_c);
+  if (!start) return std::nullopt;
+  const auto goal = nearest_traversable(map, inflated_, to_c, kSnapRadius, *start);
+  if (!start || !goal) return std::nullopt;
+  const bool goal_snapped = !(*goal == map.to_cell(to.x, to.y));
+  const bool start_snapped = !(*start == map.to_cell(from.x, from.y));
+
+  const int w = map.width(), h = map.height();
+  const size_t n = static_cast<size_t>(w) * h;
+  std::vector<double> g(n, 1e300);
+  std::vector<int32_t> parent(n, -1);
+  std::vector<uint8_t> closed(n, 0);
+  const double res = map.resolution();
+  const auto heur = [&](int x, int y) { return res * octile(goal->x - x, goal->y - y); };
+
+  std::priority_queue<Node> open;
+  const size_t s = map.index(*start), t = map.index(*goal);
+  g[s] = 0;
+  open.push({heur(start->x, start->y), heur(start->x, start->y), static_cast<uint32_t>(s)});
+  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  bool found = false;
+  while (!open.empty()) {
+    const Node cur = open.top();
+    open.pop();
+    if (closed[cur.idx]) continue;
+    closed[cur.idx] = 1;
+    if (cur.idx == t) {
+      found = true;
+      break;
+    }
+    if (++expansions_ > cfg_.max_expansions) return std::nullopt;
+    const int cx = static_cast<int>(cur.idx % w), cy = static_cast<int>(cur.idx / w);
+    for (int k = 0; k < 8; ++k) {
+      const int nx = cx + kDx[k], ny = cy + kDy[k];
+      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+      const size_t ni = static_cast<size_t>(ny) * w + nx;
+      if (closed[ni] || inflated_[ni] == kBlocked) continue;
+      const bool diag = k >= 4;
+      // No corner cutting: both orthogonal neighbours must be traversable.
+      if (diag && (inflated_[static_cast<size_t>(cy) * w + nx] == kBlocked ||
+                   inflated_[static_cast<size_t>(ny) * w + cx] == kBlocked))
+        continue;
+      double step = diag ? kSqrt2 * res : res;
+      if (inflated_[ni] == kUnknown) step *= cfg_.unknown_cost;
+      const double ng = g[cur.idx] + step;
+      if (ng < g[ni]) {
+        g[ni] = ng;
+        parent[ni] = static_cast<int32_t>(cur.idx);
+        const double hn = heur(nx, ny);
+        open.push({ng + hn, hn, static_cast<uint32_t>(ni)});
+      }
+    }
+  }
+  if (!found) return std::nullopt;
+
+  GridPath out;
+  out.cost = g[t];
+  std::vector<size_t> cells;
+  for (int64_t i = static_cast<int64_t>(t); i >= 0; i = parent[i]) cells.push_back(static_cast<size_t>(i));
+  std::reverse(cells.begin(), cells.end());
+  if (start_snapped) out.points.push_back(from);
+  for (size_t i : cells) out.points.push_back(map.to_world({static_cast<int>(i % w), static_cast<int>(i / w)}));
+  // The exact endpoints replace the cell centres they fall in.
+  if (!start_snapped) out.points.front() = from;
+  if (!goal_snapped) out.points.back() = to;
+  if (out.points.size() == 1) out.points.push_back(out.points.front());
+  for (size_t i = 1; i < out.points.size(); ++i)
+    out.length += std::hypot(out.points[i].x - out.points[i - 1].x, out.points[i].y - out.points[i - 1].y);
+  return out;
+}
+
+bool segment_clear(const GridMap& map, const std::vector<uint8_t>& grid, hal::Vec2 a, hal::Vec2 b) {
+  const double len = std::hypot(b.x - a.x, b.y - a.y);
+  const int n = std::max(1, static_cast<int>(std::ceil(len / (0.5 * map.resolution()))));
+  for (int i = 0; i <= n; ++i) {
+    const double s = double(i) / n;
+    const CellIndex c = map.to_cell(a.x + s * (b.x - a.x), a.y + s * (b.y - a.y));
+    if (!map.in_bounds(c) || grid[map.index(c)] == kBlocked) return false;
+  }
+  return true;
+}
+
+std::vector<hal::Vec2> shortcut_path(const GridMap& map, const std::vector<hal::Vec2>& path, double radius) {
+  if (path.size() <= 2) return path;
+  std::vector<uint8_t> grid;
+  inflate_grid(map, radius, true, grid);
+  std::vector<hal::Vec2> out{path.front()};
+  size_t anchor = 0;
+  while (anchor + 1 < path.size()) {
+    size_t next = anchor + 1;
+    for (size_t j = path.size() - 1; j > anchor + 1; --j)
+      if (segment_clear(map, grid, path[anchor], path[j])) {
+        next = j;
+        break;
+      }
+    out.push_back(path[next]);
+    anchor = next;
+  }
+  return out;
+}
+
+}  // namespace dvlc::onboard

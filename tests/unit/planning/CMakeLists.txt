@@ -1,0 +1,3 @@
+dvlc_test(NAME test_planning
+  SOURCES test_astar.cpp test_base_follower.cpp
+  DEPS dvlc_onboard_planning)
