@@ -1,0 +1,68 @@
+#include "sim_hal/sensors/lidar_sim.hpp"
+
+#include <cmath>
+
+#include "sim_hal/world/world.hpp"
+
+namespace dvlc::sim {
+
+LidarSim::LidarSim(const World& world, LidarParams params, uint64_t seed)
+    : world_(world), params_(params), rng_(seed), caster_(world.obstacles()) {
+  const int n = std::max(1, params_.rings);
+  for (int k = 0; k < n; ++k) {
+    const double el = n == 1 ? 0.0
+                             : (params_.elevation_min_deg +
+                                (params_.elevation_max_deg - params_.elevation_min_deg) * k / (n - 1)) *
+                                   M_PI / 180.0;
+    tan_.push_back(std::tan(el));
+    sec_.push_back(1.0 / std::cos(el));
+  }
+  for (int c = 0; c < params_.columns; ++c) {
+    const double az = 2 * M_PI * c / params_.columns;
+    cos_az_.push_back(std::cos(az));
+    sin_az_.push_back(std::sin(az));
+  }
+}
+
+hal::LidarScan LidarSim::scan(const hal::Pose& body, hal::Time stamp) {
+  hal::LidarScan s;
+  scan_into(body, stamp, s);
+  return s;
+}
+
+void LidarSim::scan_into(const hal::Pose& body, hal::Time stamp, hal::LidarScan& out) {
+  out.stamp = stamp;
+  out.points.clear();
+  out.ring.clear();
+  const size_t cap = static_cast<size_t>(params_.columns) * tan_.size();
+  out.points.reserve(cap);
+  out.ring.reserve(cap);
+  ++stats_.scans;
+  const double h = body.z + params_.mount_height;
+  const double cy = std::cos(body.yaw), sy = std::sin(body.yaw);
+  const Vec2 o{body.x, body.y};
+  const int rings = static_cast<int>(tan_.size());
+  const double rmin = params_.min_range, rmax = params_.max_range;
+  const bool noisy = params_.range_sigma > 0, drops = params_.dropout_rate > 0;
+  for (int c = 0; c < params_.columns; ++c) {
+    const double ca = cos_az_[c], sa = sin_az_[c];
+    const Vec2 d{cy * ca - sy * sa, sy * ca + cy * sa};
+    caster_.cast(o, d, rmax, params_.mask, hits_);
+    for (int k = 0; k < rings; ++k) {
+      const double dh = RayCaster::resolve(hits_, h, tan_[k]);
+      double r = dh * sec_[k];
+      if (!(r >= rmin && r <= rmax)) continue;
+      if (drops && rng_.uniform() < params_.dropout_rate) {
+        ++stats_.dropped;
+        continue;
+      }
+      if (noisy) r += params_.range_sigma * rng_.gaussian();
+      const double s = r / sec_[k];  // noisy horizontal distance
+      out.points.push_back({static_cast<float>(s * ca), static_cast<float>(s * sa), static_cast<float>(s * tan_[k])});
+      out.ring.push_back(static_cast<uint8_t>(k));
+    }
+  }
+  stats_.points += out.points.size();
+}
+
+}  // namespace dvlc::sim

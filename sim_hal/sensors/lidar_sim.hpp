@@ -1,0 +1,60 @@
+#pragma once
+// Multi-ring spinning LiDAR by ray casting: each azimuth is cast once in 2D
+// and every ring is resolved against that hit list. Points are in the sensor
+// frame (x forward, y left, z up; the body frame at the mount height), with
+// Gaussian range noise and random dropouts from a seeded stream.
+#include <cstdint>
+#include <vector>
+
+#include "hal/types.hpp"
+#include "sim_hal/sensors/ray_caster.hpp"
+#include "sim_hal/sensors/sensor_rng.hpp"
+
+namespace dvlc::sim {
+
+class World;
+
+struct LidarParams {
+  int rings = 16;
+  double elevation_min_deg = -15.0;
+  double elevation_max_deg = 15.0;
+  int columns = 1800;  // 0.2 degree step
+  double min_range = 0.1;
+  double max_range = 20.0;
+  double range_sigma = 0.01;  // metres
+  double dropout_rate = 0.0;  // probability a return is lost
+  double mount_height = 0.0;  // above the body's z
+  // Door frames (lintels) are left out so that 2D projections of a scan see
+  // every doorway open at every height band.
+  PrimMask mask = kMaskSolid;
+};
+
+struct LidarStats {
+  uint64_t scans = 0;
+  uint64_t points = 0;
+  uint64_t dropped = 0;
+};
+
+class LidarSim {
+ public:
+  LidarSim(const World& world, LidarParams params, uint64_t seed);
+
+  // One sweep from the body pose (sensor at pose.z + mount_height).
+  hal::LidarScan scan(const hal::Pose& body, hal::Time stamp);
+  void scan_into(const hal::Pose& body, hal::Time stamp, hal::LidarScan& out);
+
+  const LidarParams& params() const { return params_; }
+  const LidarStats& stats() const { return stats_; }
+
+ private:
+  const World& world_;
+  LidarParams params_;
+  SensorRng rng_;
+  RayCaster caster_;
+  std::vector<double> tan_, sec_;       // per ring
+  std::vector<double> cos_az_, sin_az_; // per column, sensor frame
+  std::vector<RayHit> hits_;
+  LidarStats stats_;
+};
+
+}  // namespace dvlc::sim
