@@ -48,12 +48,12 @@ int min_palette_spread() {
 }
 
 // Per-pixel palette index (nearest within tolerance), -1 for none.
-std::vector<int16_t> label_pixels(const hal::Image& img, int tolerance) {
+std::vector<int8_t> label_pixels(const hal::Image& img, int tolerance) {
   const auto& pal = palette();
   const int reject_below = min_palette_spread() - 2 * tolerance;
-  std::vector<int16_t> labels(static_cast<size_t>(img.width) * img.height, -1);
+  std::vector<int8_t> labels(static_cast<size_t>(img.width) * img.height, -1);
   hal::Rgb last{0, 0, 0};
-  int16_t last_label = -1;
+  int8_t last_label = -1;
   bool have_last = false;
   for (size_t i = 0; i < labels.size(); ++i) {
     const uint8_t* p = img.rgb.data() + 3 * i;
@@ -62,7 +62,7 @@ std::vector<int16_t> label_pixels(const hal::Image& img, int tolerance) {
       labels[i] = last_label;
       continue;
     }
-    int16_t best = -1;
+    int8_t best = -1;
     const int spread = std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b});
     if (spread >= reject_below) {
       int best_d = tolerance + 1;
@@ -70,7 +70,7 @@ std::vector<int16_t> label_pixels(const hal::Image& img, int tolerance) {
         const int d = channel_distance(c, pal[k].colour);
         if (d < best_d) {
           best_d = d;
-          best = static_cast<int16_t>(k);
+          best = static_cast<int8_t>(k);
         }
       }
     }

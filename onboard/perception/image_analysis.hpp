@@ -12,6 +12,7 @@
 
 #include "hal/object_vocabulary.hpp"
 #include "hal/types.hpp"
+#include "onboard/mapping/minimap_legend.hpp"
 #include "onboard/reasoning/contracts.hpp"
 
 namespace dvlc::onboard {
@@ -69,5 +70,11 @@ MinimapReading read_minimap(const hal::Image& minimap);
 // The start pixel counts as passable whatever its colour; a start outside
 // the image gives all -1. Exact (bucketed Dijkstra), O(width*height).
 std::vector<float> pixel_distances(const hal::Image& minimap, int u, int v);
+
+// The smallest non-negative distance of `dist` (from pixel_distances) within
+// `radius` pixels (Chebyshev) of (u, v), -1 when none: a candidate's centre
+// may be a digit pixel, which is not passable.
+float pixel_distance_near(const std::vector<float>& dist, int width, int height, int u, int v,
+                          int radius = minimap::kCandidateHalfSize);
 
 }  // namespace dvlc::onboard

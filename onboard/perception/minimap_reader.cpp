@@ -15,10 +15,10 @@ namespace {
 
 // Labels of the mini-map label image: candidate ids are 0..kMaxCandidateId,
 // the marker kinds come after.
-constexpr int16_t kLabelSelf = minimap::kMaxCandidateId + 1;
-constexpr int16_t kLabelTeammate = kLabelSelf + 1;
-constexpr int16_t kLabelTeammateTarget = kLabelSelf + 2;
-constexpr int16_t kLabelSelfTarget = kLabelSelf + 3;
+constexpr int8_t kLabelSelf = minimap::kMaxCandidateId + 1;
+constexpr int8_t kLabelTeammate = kLabelSelf + 1;
+constexpr int8_t kLabelTeammateTarget = kLabelSelf + 2;
+constexpr int8_t kLabelSelfTarget = kLabelSelf + 3;
 
 bool near(hal::Rgb a, hal::Rgb b, int tol) {
   return std::abs(a.r - b.r) <= tol && std::abs(a.g - b.g) <= tol && std::abs(a.b - b.b) <= tol;
@@ -29,7 +29,7 @@ hal::Rgb pixel(const hal::Image& img, size_t i) {
   return {p[0], p[1], p[2]};
 }
 
-int16_t minimap_label(hal::Rgb c) {
+int8_t minimap_label(hal::Rgb c) {
   if (minimap::is_candidate_pixel(c)) return c.r;
   if (near(c, minimap::kSelf, kMinimapTolerance)) return kLabelSelf;
   if (near(c, minimap::kTeammate, kMinimapTolerance)) return kLabelTeammate;
@@ -56,7 +56,7 @@ MinimapReading read_minimap(const hal::Image& img) {
   MinimapReading out;
   if (!valid_image(img)) return out;
   const size_t n = static_cast<size_t>(img.width) * img.height;
-  std::vector<int16_t> labels(n);
+  std::vector<int8_t> labels(n);
   for (size_t i = 0; i < n; ++i) labels[i] = minimap_label(pixel(img, i));
   // Digits over a square and crosses over a circle leave gaps of a few pixels.
   const auto comps = label_components(labels, img.width, img.height, kBlobMaxGap, kMinimapMinPixels);
@@ -107,53 +107,84 @@ std::vector<float> pixel_distances(const hal::Image& img, int u0, int v0) {
   std::vector<float> dist(valid_image(img) ? static_cast<size_t>(w) * h : 0, -1.0f);
   if (dist.empty() || u0 < 0 || v0 < 0 || u0 >= w || v0 >= h) return dist;
 
-  std::vector<uint8_t> passable(dist.size());
-  for (size_t i = 0; i < dist.size(); ++i) {
-    const hal::Rgb c = pixel(img, i);
-    passable[i] = near(c, minimap::kExplored, kMinimapTolerance) || minimap_label(c) >= 0;
+  // Flags on a grid padded by one impassable pixel on every side (no bounds
+  // checks); distances are kept in the output itself (INFINITY until
+  // reached). Each queue entry carries both indices, which move in step.
+  // Memory is the output plus one byte per pixel.
+  constexpr uint8_t kPassable = 1, kSettled = 2;
+  const int pw = w + 2;
+  std::vector<uint8_t> flags(static_cast<size_t>(pw) * (h + 2), 0);
+  for (int v = 0; v < h; ++v) {
+    const uint8_t* row = img.at(0, v);
+    uint8_t* frow = flags.data() + static_cast<size_t>(v + 1) * pw + 1;
+    for (int u = 0; u < w; ++u) {
+      const hal::Rgb c{row[3 * u], row[3 * u + 1], row[3 * u + 2]};
+      const bool pass = c == minimap::kExplored || near(c, minimap::kExplored, kMinimapTolerance) || minimap_label(c) >= 0;
+      frow[u] = pass ? kPassable : 0;
+    }
   }
-  const size_t start = static_cast<size_t>(v0) * w + u0;
-  passable[start] = 1;
+  std::fill(dist.begin(), dist.end(), INFINITY);
+  struct Entry {
+    int padded, plain;
+  };
+  const Entry start{(v0 + 1) * pw + (u0 + 1), v0 * w + u0};
+  flags[start.padded] = kPassable;
 
   // Dijkstra with buckets one pixel wide: every edge costs >= 1, so a node
   // popped from bucket k cannot be improved by another node of bucket k and
   // each bucket is final when it is processed. Edges cost < 2, so three
   // rotating buckets suffice. Stale entries are skipped.
   constexpr float kDiag = 1.41421356f;
-  std::array<std::vector<int>, 3> buckets;
-  std::vector<float> best(dist.size(), INFINITY);
-  best[start] = 0;
-  buckets[0].push_back(static_cast<int>(start));
+  const std::array<Entry, 4> straight{{{1, 1}, {-1, -1}, {pw, w}, {-pw, -w}}};
+  // A diagonal step, and the padded offsets of its two orthogonal neighbours.
+  struct Diagonal {
+    Entry step;
+    int side_a, side_b;
+  };
+  const std::array<Diagonal, 4> diagonal{{{{pw + 1, w + 1}, 1, pw},
+                                          {{pw - 1, w - 1}, -1, pw},
+                                          {{-pw + 1, -w + 1}, 1, -pw},
+                                          {{-pw - 1, -w - 1}, -1, -pw}}};
+  std::array<std::vector<Entry>, 3> buckets;
+  for (auto& b : buckets) b.reserve(4 * static_cast<size_t>(w + h));
+  dist[start.plain] = 0;
+  buckets[0].push_back(start);
   size_t pending = 1;
-  static constexpr std::array<std::array<int, 2>, 8> kSteps{
-      {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}}};
-  for (long k = 0; pending > 0; ++k) {
+  const auto relax = [&](Entry n, float nd) {
+    if (!(flags[n.padded] & kPassable) || (flags[n.padded] & kSettled) || nd >= dist[n.plain]) return;
+    dist[n.plain] = nd;
+    buckets[static_cast<size_t>(nd) % 3].push_back(n);
+    ++pending;
+  };
+  for (size_t k = 0; pending > 0; ++k) {
     auto& bucket = buckets[k % 3];
     for (size_t q = 0; q < bucket.size(); ++q) {
-      const int p = bucket[q];
+      const Entry e = bucket[q];
       --pending;
-      const float d = best[p];
-      if (dist[p] >= 0 || static_cast<long>(d) != k) continue;  // settled already, or stale
-      dist[p] = d;
-      const int u = p % w, v = p / w;
-      for (const auto& s : kSteps) {
-        const int uu = u + s[0], vv = v + s[1];
-        if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
-        const int np = vv * w + uu;
-        if (!passable[np] || dist[np] >= 0) continue;
-        const bool diagonal = s[0] != 0 && s[1] != 0;
-        if (diagonal && !passable[v * w + uu] && !passable[vv * w + u]) continue;
-        const float nd = d + (diagonal ? kDiag : 1.0f);
-        if (nd < best[np]) {
-          best[np] = nd;
-          buckets[static_cast<long>(nd) % 3].push_back(np);
-          ++pending;
-        }
-      }
+      if (flags[e.padded] & kSettled) continue;  // stale: settled from a lower bucket
+      flags[e.padded] |= kSettled;
+      const float d = dist[e.plain];
+      for (const Entry& s : straight) relax({e.padded + s.padded, e.plain + s.plain}, d + 1.0f);
+      for (const auto& s : diagonal)
+        if ((flags[e.padded + s.side_a] | flags[e.padded + s.side_b]) & kPassable)
+          relax({e.padded + s.step.padded, e.plain + s.step.plain}, d + kDiag);
     }
     bucket.clear();
   }
+  for (float& x : dist)
+    if (!std::isfinite(x)) x = -1.0f;
   return dist;
+}
+
+float pixel_distance_near(const std::vector<float>& dist, int width, int height, int u, int v, int radius) {
+  float best = -1.0f;
+  if (dist.size() < static_cast<size_t>(width) * height) return best;
+  for (int vv = std::max(0, v - radius); vv <= std::min(height - 1, v + radius); ++vv)
+    for (int uu = std::max(0, u - radius); uu <= std::min(width - 1, u + radius); ++uu) {
+      const float d = dist[static_cast<size_t>(vv) * width + uu];
+      if (d >= 0 && (best < 0 || d < best)) best = d;
+    }
+  return best;
 }
 
 }  // namespace dvlc::onboard

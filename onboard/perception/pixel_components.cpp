@@ -7,9 +7,20 @@ namespace dvlc::onboard {
 
 namespace {
 
+// Horizontal runs of one label; a run may span bridged gaps on its row.
+struct Run {
+  int v = 0, u0 = 0, u1 = 0;  // inclusive columns
+  int label = -1;
+  int pixels = 0;
+  double sum_u = 0;
+};
+
 class DisjointSets {
  public:
-  explicit DisjointSets(size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  int add() {
+    parent_.push_back(static_cast<int>(parent_.size()));
+    return parent_.back();
+  }
   int find(int a) {
     while (parent_[a] != a) {
       parent_[a] = parent_[parent_[a]];
@@ -22,82 +33,95 @@ class DisjointSets {
     b = find(b);
     if (a == b) return;
     if (a < b) std::swap(a, b);
-    parent_[a] = b;  // the smaller index (earlier pixel) stays the root
+    parent_[a] = b;  // the earlier run stays the root: components keep row-major order
   }
 
  private:
   std::vector<int> parent_;
 };
 
+// The last labelled pixel seen in a column while scanning rows downwards.
+struct ColumnMark {
+  int v = -1000000;
+  int run = -1;
+  int label = -1;
+};
+
 }  // namespace
 
-std::vector<PixelComponent> label_components(const std::vector<int16_t>& labels, int width, int height,
+// Works on runs rather than pixels so that memory is O(width + runs): on
+// some hosts a fresh page costs more than the whole scan.
+std::vector<PixelComponent> label_components(const std::vector<int8_t>& labels, int width, int height,
                                              int max_gap, int min_pixels) {
   std::vector<PixelComponent> out;
   if (width <= 0 || height <= 0 || labels.size() < static_cast<size_t>(width) * height) return out;
-  const auto at = [&](int u, int v) { return labels[static_cast<size_t>(v) * width + u]; };
-  DisjointSets sets(static_cast<size_t>(width) * height);
+  std::vector<Run> runs;
+  DisjointSets sets;
+  std::vector<ColumnMark> last(static_cast<size_t>(width));
+  const auto link_column = [&](int u, int v, int run, int label) {
+    // Same column, above: adjacent, or across at most max_gap unlabelled pixels.
+    const ColumnMark& m = last[u];
+    if (m.label == label && v - m.v - 1 <= max_gap) sets.unite(run, m.run);
+  };
+  const auto link_diagonal = [&](int u, int v, int run, int label) {
+    if (u < 0 || u >= width) return;
+    const ColumnMark& m = last[u];
+    if (m.v == v - 1 && m.label == label) sets.unite(run, m.run);
+  };
 
   for (int v = 0; v < height; ++v) {
-    for (int u = 0; u < width; ++u) {
-      const int16_t l = at(u, v);
-      if (l < 0) continue;
-      const int p = v * width + u;
-      // 8-neighbour links forward (right, and the three below).
-      if (u + 1 < width && at(u + 1, v) == l) sets.unite(p, p + 1);
-      if (v + 1 < height) {
-        for (int du = -1; du <= 1; ++du) {
-          const int uu = u + du;
-          if (uu >= 0 && uu < width && at(uu, v + 1) == l) sets.unite(p, p + width + du);
-        }
+    const int8_t* row = labels.data() + static_cast<size_t>(v) * width;
+    int u = 0;
+    int prev_run = -1;  // the previous run on this row, for gap bridging
+    while (u < width) {
+      if (row[u] < 0) {
+        ++u;
+        continue;
       }
-      // Gap bridging along the row: skip unlabelled pixels up to max_gap.
-      if (u + 1 < width && at(u + 1, v) < 0) {
-        for (int uu = u + 2; uu < width && uu - u - 1 <= max_gap; ++uu) {
-          const int16_t m = at(uu, v);
-          if (m < 0) continue;
-          if (m == l) sets.unite(p, v * width + uu);
-          break;
-        }
+      const int label = row[u];
+      int end = u;
+      while (end + 1 < width && row[end + 1] == label) ++end;
+      const int id = sets.add();
+      runs.push_back({v, u, end, label, end - u + 1, 0.5 * (u + end) * (end - u + 1)});
+      if (prev_run >= 0) {
+        const Run& p = runs[prev_run];
+        if (p.label == label && u - p.u1 - 1 <= max_gap) sets.unite(id, prev_run);
       }
-      // ... and along the column.
-      if (v + 1 < height && at(u, v + 1) < 0) {
-        for (int vv = v + 2; vv < height && vv - v - 1 <= max_gap; ++vv) {
-          const int16_t m = at(u, vv);
-          if (m < 0) continue;
-          if (m == l) sets.unite(p, vv * width + u);
-          break;
-        }
+      for (int c = u; c <= end; ++c) {
+        link_column(c, v, id, label);
+        link_diagonal(c - 1, v, id, label);
+        link_diagonal(c + 1, v, id, label);
       }
+      prev_run = id;
+      u = end + 1;
     }
+    // Update the column marks after the whole row (diagonals look at v-1 only).
+    for (int r = static_cast<int>(runs.size()) - 1; r >= 0 && runs[r].v == v; --r)
+      for (int c = runs[r].u0; c <= runs[r].u1; ++c) last[c] = {v, r, runs[r].label};
   }
 
-  // Gather: root pixel -> component slot, in order of the roots' first pixel.
-  std::vector<int> slot(static_cast<size_t>(width) * height, -1);
+  std::vector<int> slot(runs.size(), -1);
   std::vector<PixelComponent> comps;
-  for (int v = 0; v < height; ++v) {
-    for (int u = 0; u < width; ++u) {
-      const int16_t l = at(u, v);
-      if (l < 0) continue;
-      const int root = sets.find(v * width + u);
-      int& s = slot[root];
-      if (s < 0) {
-        s = static_cast<int>(comps.size());
-        PixelComponent c;
-        c.label = l;
-        c.u_min = c.u_max = u;
-        c.v_min = c.v_max = v;
-        comps.push_back(c);
-      }
-      PixelComponent& c = comps[s];
-      c.u_min = std::min(c.u_min, u);
-      c.u_max = std::max(c.u_max, u);
-      c.v_min = std::min(c.v_min, v);
-      c.v_max = std::max(c.v_max, v);
-      ++c.pixels;
-      c.sum_u += u;
-      c.sum_v += v;
+  for (size_t r = 0; r < runs.size(); ++r) {
+    const Run& run = runs[r];
+    const int root = sets.find(static_cast<int>(r));
+    if (slot[root] < 0) {
+      slot[root] = static_cast<int>(comps.size());
+      PixelComponent c;
+      c.label = run.label;
+      c.u_min = run.u0;
+      c.u_max = run.u1;
+      c.v_min = c.v_max = run.v;
+      comps.push_back(c);
     }
+    PixelComponent& c = comps[slot[root]];
+    c.u_min = std::min(c.u_min, run.u0);
+    c.u_max = std::max(c.u_max, run.u1);
+    c.v_min = std::min(c.v_min, run.v);
+    c.v_max = std::max(c.v_max, run.v);
+    c.pixels += run.pixels;
+    c.sum_u += run.sum_u;
+    c.sum_v += static_cast<double>(run.v) * run.pixels;
   }
   for (auto& c : comps)
     if (c.pixels >= min_pixels) out.push_back(c);

@@ -1,5 +1,5 @@
 #pragma once
-// Connected components of a label image (one small integer label per pixel,
+// Connected components of a label image (one small label, 0..127, per pixel,
 // -1 for none), 8-neighbour, with small gaps bridged: two pixels of the same
 // label on one row or one column are joined when only unlabelled pixels
 // (at most `max_gap` of them) lie between them. This is what lets a blob
@@ -22,7 +22,7 @@ struct PixelComponent {
 // `labels` has width*height entries, row-major. Components with fewer than
 // `min_pixels` pixels are dropped. The result is ordered by the first pixel
 // of each component in row-major order (deterministic).
-std::vector<PixelComponent> label_components(const std::vector<int16_t>& labels, int width, int height,
+std::vector<PixelComponent> label_components(const std::vector<int8_t>& labels, int width, int height,
                                              int max_gap, int min_pixels);
 
 }  // namespace dvlc::onboard

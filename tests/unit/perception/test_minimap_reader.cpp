@@ -180,7 +180,11 @@ TEST(PixelDistances, FullMinimapIsFast) {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / kRuns;
   std::printf("pixel_distances 640x480: %.2f ms per call\n", ms);
   // From self to candidate 17 around the inner wall.
-  EXPECT_GT(d[400 * mm::kWidth + 500], 0.0f);
+  EXPECT_FLOAT_EQ(d[400 * mm::kWidth + 500], -1.0f);  // a digit stroke over the centre
+  const float to17 = pixel_distance_near(d, mm::kWidth, mm::kHeight, 500, 400);
+  // Around the inner wall's end (321, 300): at least the two straight legs.
+  EXPECT_GT(to17, std::hypot(321 - 200, 300 - 200) + std::hypot(500 - 321, 400 - 300) - 10);
+  EXPECT_LT(to17, 400.0f);
   EXPECT_FLOAT_EQ(d[10 * mm::kWidth + 10], -1.0f);  // unknown corner
   const auto t1 = std::chrono::steady_clock::now();
   for (int i = 0; i < kRuns; ++i) (void)read_minimap(img);
