@@ -25,18 +25,49 @@ struct GroundingResult {
   double z = 0;         // height of the target (LiDAR path), world
   double range = 0;     // horizontal distance from the robot
   double bearing = 0;   // world bearing of the box centre
-  int points = 0;       // LiDAR points used
+  int points = 0;       // LiDAR points used (the cluster's), or in the box when ray_fallback
   bool ray_fallback = false;
 };
 
 // `body` is the robot pose when the image was taken; the camera sits at
 // body.z + camera.mount_height looking along body.yaw + camera.yaw_offset;
-// LiDAR points are in the sensor frame at body.z + lidar_mount_height.
+// LiDAR points are in the sensor frame at body.z + lidar_mount_height,
+// rotated by body.yaw. Floor returns (world z below kFloorZ) are ignored.
+// The position is along the box centre's bearing from the robot, at the
+// median horizontal range of the nearest cluster of >= min_points points.
+constexpr double kFloorZ = 0.05;  // m
 GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera, const hal::Pose& body,
                            const hal::LidarScan& scan, double lidar_mount_height, const GridMap& map,
                            const GroundingConfig& cfg);
 
+// The camera model (the simulator renders this way). Pinhole with
+//   cx = width / 2, cy = height / 2, fx = (width / 2) / tan(hfov / 2), fy = fx
+// (square pixels; the vertical field of view follows from the aspect).
+// Pixel column u (an index, 0..width-1; fractional values allowed) is the
+// bearing relative to the camera axis
+//   atan((cx - (u + 0.5)) / fx),  positive to the LEFT (counter-clockwise),
+// and pixel row v the elevation atan((cy - (v + 0.5)) / fy), positive up.
+// Continuous image coordinates (as in box edges) put pixel u's centre at
+// u + 0.5: a box [x_min, x_max) spans [x_min, x_max] and its centre column
+// is (x_min + x_max) / 2 in continuous coordinates.
+double focal_length(const hal::CameraInfo& camera);
 // Pixel column -> bearing relative to the camera axis (pinhole).
 double pixel_bearing(const hal::CameraInfo& camera, double u);
+// Pixel row -> elevation relative to the camera axis (horizontal).
+double pixel_elevation(const hal::CameraInfo& camera, double v);
+
+// A world point (z above the floor) in continuous image coordinates of a
+// camera on `body`; nullopt when it is not in front of the camera (the
+// result may lie outside the image).
+struct ImagePoint {
+  double u = 0, v = 0;
+};
+std::optional<ImagePoint> project_world_point(const hal::CameraInfo& camera, const hal::Pose& body, double x,
+                                              double y, double z);
+
+// First occupied cell along a horizontal ray from `from` at world bearing
+// `bearing`, within max_range: the point where the ray enters that cell.
+// The start cell itself is skipped; unknown cells are passed through.
+std::optional<hal::Vec2> cast_map_ray(const GridMap& map, hal::Vec2 from, double bearing, double max_range);
 
 }  // namespace dvlc::onboard

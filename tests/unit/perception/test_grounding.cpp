@@ -1,1 +1,225 @@
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "onboard/perception/grounding.hpp"
+
+using namespace dvlc;
+using namespace dvlc::onboard;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kLidarHeight = 0.3;
+
+// An axis-aligned box in the world.
+struct Box3 {
+  double x0, x1, y0, y1, z0, z1;
+};
+
+// Ray-box intersection (slabs): the entry distance, or infinity.
+double hit_box(const Box3& b, const double o[3], const double d[3]) {
+  double t0 = 0, t1 = std::numeric_limits<double>::infinity();
+  const double lo[3] = {b.x0, b.y0, b.z0}, hi[3] = {b.x1, b.y1, b.z1};
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-12) {
+      if (o[k] < lo[k] || o[k] > hi[k]) return std::numeric_limits<double>::infinity();
+      continue;
+    }
+    double a = (lo[k] - o[k]) / d[k], c = (hi[k] - o[k]) / d[k];
+    if (a > c) std::swap(a, c);
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, c);
+  }
+  return t0 <= t1 && t0 > 1e-9 ? t0 : std::numeric_limits<double>::infinity();
+}
+
+// A spinning LiDAR on `body` (rings -15..+25 degrees) in a scene of boxes
+// and the floor; points in the sensor frame (x fwd, y left, z up, yawed with
+// the body).
+hal::LidarScan scan_scene(const hal::Pose& body, const std::vector<Box3>& scene) {
+  hal::LidarScan scan;
+  const double o[3] = {body.x, body.y, body.z + kLidarHeight};
+  for (int ring = 0; ring <= 40; ++ring) {
+    const double el = (-15.0 + ring) * kPi / 180.0;
+    for (int k = 0; k < 900; ++k) {
+      const double az = body.yaw + (k * 0.4 - 180.0) * kPi / 180.0;
+      const double d[3] = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+      double t = d[2] < 0 ? -o[2] / d[2] : std::numeric_limits<double>::infinity();  // floor
+      for (const auto& b : scene) t = std::min(t, hit_box(b, o, d));
+      if (!std::isfinite(t) || t > 30) continue;
+      const double wx = t * d[0], wy = t * d[1], wz = t * d[2];
+      const double c = std::cos(body.yaw), s = std::sin(body.yaw);
+      scan.points.push_back({static_cast<float>(c * wx + s * wy), static_cast<float>(-s * wx + c * wy),
+                             static_cast<float>(wz)});
+      scan.ring.push_back(static_cast<uint8_t>(ring));
+    }
+  }
+  return scan;
+}
+
+// The box an object would have in the image: its 8 corners projected.
+BoundingBox image_box(const hal::CameraInfo& cam, const hal::Pose& body, const Box3& b) {
+  double u0 = 1e9, u1 = -1e9, v0 = 1e9, v1 = -1e9;
+  for (double x : {b.x0, b.x1})
+    for (double y : {b.y0, b.y1})
+      for (double z : {b.z0, b.z1}) {
+        const auto p = project_world_point(cam, body, x, y, z);
+        EXPECT_TRUE(p.has_value());
+        u0 = std::min(u0, p->u);
+        u1 = std::max(u1, p->u);
+        v0 = std::min(v0, p->v);
+        v1 = std::max(v1, p->v);
+      }
+  BoundingBox box{static_cast<int>(std::floor(u0)), static_cast<int>(std::floor(v0)),
+                  static_cast<int>(std::ceil(u1)), static_cast<int>(std::ceil(v1))};
+  EXPECT_GE(box.x_min, 0);
+  EXPECT_LE(box.x_max, cam.width);
+  EXPECT_GE(box.y_min, 0);
+  EXPECT_LE(box.y_max, cam.height);
+  return box;
+}
+
+// The wall x in [5.0, 5.15], a clock on it facing the robot.
+const Box3 kWall{5.0, 5.15, -2.0, 8.0, 0.0, 2.5};
+const Box3 kClock{4.9, 5.0, 2.6, 3.0, 1.2, 1.6};
+
+GridMap wall_map() {
+  GridMap map(GridSpec{0, 0, 0.1, 80, 60});
+  for (int y = 0; y < 60; ++y)
+    for (int x = 50; x <= 51; ++x) map.set({x, y}, Cell::Occupied);
+  return map;
+}
+
+hal::CameraInfo camera(double yaw_offset) {
+  hal::CameraInfo cam;
+  cam.name = "front";
+  cam.yaw_offset = yaw_offset;
+  cam.hfov = kPi / 2;
+  cam.width = 320;
+  cam.height = 240;
+  cam.mount_height = 0.5;
+  return cam;
+}
+
+double dist(hal::Vec2 a, double x, double y) { return std::hypot(a.x - x, a.y - y); }
+
+}  // namespace
+
+TEST(CameraModel, PixelBearingAndElevation) {
+  const auto cam = camera(0);
+  EXPECT_NEAR(focal_length(cam), 160.0, 1e-9);
+  EXPECT_NEAR(pixel_bearing(cam, 159.5), 0.0, 1e-12);  // the axis between the two centre columns
+  EXPECT_GT(pixel_bearing(cam, 0), 0.0);                // left is positive
+  EXPECT_NEAR(pixel_bearing(cam, -0.5), kPi / 4, 1e-12);
+  EXPECT_NEAR(pixel_bearing(cam, 319.5), -kPi / 4, 1e-12);
+  EXPECT_NEAR(pixel_bearing(cam, 0), std::atan(159.5 / 160.0), 1e-12);
+  EXPECT_NEAR(pixel_elevation(cam, 119.5), 0.0, 1e-12);
+  EXPECT_GT(pixel_elevation(cam, 0), 0.0);  // up is positive
+  // Projection and bearing agree: a point 30 degrees left of the axis.
+  const hal::Pose body{1, 2, 0, 0.4};
+  const auto p = project_world_point(cam, body, 1 + 3 * std::cos(0.4 + kPi / 6), 2 + 3 * std::sin(0.4 + kPi / 6), 0.5);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_NEAR(pixel_bearing(cam, p->u - 0.5), kPi / 6, 1e-9);
+  EXPECT_NEAR(p->v, 120.0, 1e-9);
+  EXPECT_FALSE(project_world_point(cam, body, 1 - 3 * std::cos(0.4), 2 - 3 * std::sin(0.4), 0.5).has_value());
+}
+
+TEST(Grounding, KnownBoxOnKnownWallWithinThirtyCentimetres) {
+  for (double yaw_offset : {0.0, kPi / 2, -kPi / 2}) {
+    const hal::Pose body{1.0, 2.0, 0.0, 0.35 - yaw_offset};
+    const auto cam = camera(yaw_offset);
+    const auto scan = scan_scene(body, {kWall, kClock});
+    const auto box = image_box(cam, body, kClock);
+    const auto r = ground_box(box, cam, body, scan, kLidarHeight, wall_map(), GroundingConfig{});
+    ASSERT_TRUE(r.ok) << yaw_offset;
+    EXPECT_FALSE(r.ray_fallback);
+    EXPECT_GE(r.points, 5);
+    std::printf("camera %+.2f: (%.3f, %.3f) z %.2f from %d points\n", yaw_offset, r.position.x, r.position.y, r.z,
+                r.points);
+    EXPECT_LT(dist(r.position, 4.95, 2.8), 0.3) << r.position.x << "," << r.position.y;
+    EXPECT_NEAR(r.z, 1.4, 0.3);
+    EXPECT_NEAR(r.bearing, std::atan2(0.8, 3.9), 0.05);
+    EXPECT_NEAR(r.range, std::hypot(3.9, 0.8), 0.3);
+  }
+}
+
+TEST(Grounding, NearestClusterWinsOverTheWallBehind) {
+  // A crate standing 2 m in front of the wall; its box also catches the wall
+  // above it.
+  const Box3 crate{3.0, 3.4, 1.0, 1.4, 0.0, 0.8};
+  const hal::Pose body{0.5, 1.2, 0.0, 0.0};
+  const auto cam = camera(0);
+  const auto scan = scan_scene(body, {kWall, crate});
+  auto box = image_box(cam, body, crate);
+  box.y_min = std::max(0, box.y_min - 30);  // a loose box
+  const auto r = ground_box(box, cam, body, scan, kLidarHeight, wall_map(), GroundingConfig{});
+  ASSERT_TRUE(r.ok);
+  EXPECT_FALSE(r.ray_fallback);
+  EXPECT_LT(dist(r.position, 3.1, 1.2), 0.3) << r.position.x << "," << r.position.y;
+}
+
+TEST(Grounding, TooFewPointsFallsBackToTheMapRay) {
+  const hal::Pose body{1.0, 2.0, 0.0, 0.35};
+  const auto cam = camera(0);
+  const auto full = scan_scene(body, {kWall, kClock});
+  const auto box = image_box(cam, body, kClock);
+  // Keep only two of the points that land in the box.
+  hal::LidarScan two;
+  for (size_t i = 0; i < full.points.size() && two.points.size() < 2; ++i) {
+    hal::LidarScan one;
+    one.points = {full.points[i]};
+    GroundingConfig cfg;
+    cfg.min_points = 1;
+    if (ground_box(box, cam, body, one, kLidarHeight, GridMap(GridSpec{}), cfg).points == 1)
+      two.points.push_back(full.points[i]);
+  }
+  ASSERT_EQ(two.points.size(), 2u);
+  const auto r = ground_box(box, cam, body, two, kLidarHeight, wall_map(), GroundingConfig{});
+  ASSERT_TRUE(r.ok);
+  EXPECT_TRUE(r.ray_fallback);
+  EXPECT_EQ(r.points, 2);
+  // Where the box centre's ray meets the wall (x = 5.0).
+  const double wall_y = body.y + (5.0 - body.x) * std::tan(r.bearing);
+  std::printf("ray fallback: (%.3f, %.3f) z %.2f, wall point (5.0, %.3f)\n", r.position.x, r.position.y, r.z, wall_y);
+  EXPECT_LT(dist(r.position, 5.0, wall_y), 0.3) << r.position.x << "," << r.position.y;
+  EXPECT_LT(dist(r.position, 4.95, 2.8), 0.3);
+  EXPECT_NEAR(r.z, 1.4, 0.3);
+}
+
+TEST(Grounding, NeitherLidarNorMapGivesNotOk) {
+  const hal::Pose body{1.0, 2.0, 0.0, 0.35};
+  const auto cam = camera(0);
+  const auto box = image_box(cam, body, kClock);
+  const auto r = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, GridMap(GridSpec{0, 0, 0.1, 80, 60}),
+                            GroundingConfig{});
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.points, 0);
+  // A degenerate box.
+  EXPECT_FALSE(ground_box(BoundingBox{10, 10, 10, 20}, cam, body, scan_scene(body, {kWall}), kLidarHeight,
+                          wall_map(), GroundingConfig{})
+                   .ok);
+  // The wall beyond max_range.
+  GroundingConfig near_only;
+  near_only.max_range = 2.0;
+  EXPECT_FALSE(ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), near_only).ok);
+}
+
+TEST(MapRay, EntersTheFirstOccupiedCell) {
+  GridMap map = wall_map();
+  const auto hit = cast_map_ray(map, {1.05, 3.05}, 0.0, 10.0);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_NEAR(hit->x, 5.0, 1e-9);
+  EXPECT_NEAR(hit->y, 3.05, 1e-9);
+  EXPECT_FALSE(cast_map_ray(map, {1.05, 3.05}, kPi, 10.0).has_value());  // leaves the map
+  const auto diag = cast_map_ray(map, {1.0, 1.0}, kPi / 4, 10.0);
+  ASSERT_TRUE(diag.has_value());
+  EXPECT_NEAR(diag->x, 5.0, 1e-9);
+  EXPECT_NEAR(diag->y, 5.0, 1e-9);
+  // Starting inside an occupied cell: that cell is skipped.
+  const auto inside = cast_map_ray(map, {5.05, 3.0}, 0.0, 10.0);
+  ASSERT_TRUE(inside.has_value());
+  EXPECT_NEAR(inside->x, 5.1, 1e-9);
+}

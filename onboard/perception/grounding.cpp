@@ -1,0 +1,175 @@
+// Grounding a bounding box: LiDAR points in the box's frustum (own
+// projection), Euclidean clusters (PCL), median range of the nearest one;
+// a ray through the map when the box holds too few points.
+#include "onboard/perception/grounding.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/segmentation/extract_clusters.h>
+
+namespace dvlc::onboard {
+
+namespace {
+
+double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  const size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + mid, v.end());
+  const double hi = v[mid];
+  if (v.size() % 2) return hi;
+  const double lo = *std::max_element(v.begin(), v.begin() + mid);
+  return 0.5 * (lo + hi);
+}
+
+// A point in the camera frame: forward, left, up (metres).
+struct CameraPoint {
+  double forward = 0, left = 0, up = 0;
+};
+
+CameraPoint to_camera(const hal::CameraInfo& camera, const hal::Pose& body, double x, double y, double z) {
+  const double heading = body.yaw + camera.yaw_offset;
+  const double dx = x - body.x, dy = y - body.y;
+  const double c = std::cos(heading), s = std::sin(heading);
+  return {c * dx + s * dy, -s * dx + c * dy, z - (body.z + camera.mount_height)};
+}
+
+constexpr double kMinForward = 0.05;  // m: points closer to the image plane are not projected
+
+}  // namespace
+
+double focal_length(const hal::CameraInfo& camera) { return 0.5 * camera.width / std::tan(0.5 * camera.hfov); }
+
+double pixel_bearing(const hal::CameraInfo& camera, double u) {
+  return std::atan((0.5 * camera.width - (u + 0.5)) / focal_length(camera));
+}
+
+double pixel_elevation(const hal::CameraInfo& camera, double v) {
+  return std::atan((0.5 * camera.height - (v + 0.5)) / focal_length(camera));
+}
+
+std::optional<ImagePoint> project_world_point(const hal::CameraInfo& camera, const hal::Pose& body, double x,
+                                              double y, double z) {
+  const CameraPoint p = to_camera(camera, body, x, y, z);
+  if (p.forward < kMinForward) return std::nullopt;
+  const double f = focal_length(camera);
+  return ImagePoint{0.5 * camera.width - f * p.left / p.forward, 0.5 * camera.height - f * p.up / p.forward};
+}
+
+std::optional<hal::Vec2> cast_map_ray(const GridMap& map, hal::Vec2 from, double bearing, double max_range) {
+  const GridSpec& g = map.spec();
+  const double dx = std::cos(bearing), dy = std::sin(bearing);
+  CellIndex c = map.to_cell(from.x, from.y);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  // Amanatides-Woo traversal: t is the distance along the ray.
+  const int step_x = dx > 0 ? 1 : -1, step_y = dy > 0 ? 1 : -1;
+  const double delta_x = dx != 0 ? g.resolution / std::abs(dx) : kInf;
+  const double delta_y = dy != 0 ? g.resolution / std::abs(dy) : kInf;
+  double next_x = dx != 0 ? (g.origin_x + (c.x + (dx > 0 ? 1 : 0)) * g.resolution - from.x) / dx : kInf;
+  double next_y = dy != 0 ? (g.origin_y + (c.y + (dy > 0 ? 1 : 0)) * g.resolution - from.y) / dy : kInf;
+  double t = 0;
+  bool first = true, was_inside = false;
+  while (t <= max_range) {
+    if (map.in_bounds(c)) {
+      if (!first && map.at(c) == Cell::Occupied) return hal::Vec2{from.x + t * dx, from.y + t * dy};
+      was_inside = true;
+    } else if (was_inside) {
+      return std::nullopt;  // left the map (a ray starting outside may still enter it)
+    }
+    first = false;
+    if (next_x < next_y) {
+      t = next_x;
+      next_x += delta_x;
+      c.x += step_x;
+    } else {
+      t = next_y;
+      next_y += delta_y;
+      c.y += step_y;
+    }
+  }
+  return std::nullopt;
+}
+
+GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera, const hal::Pose& body,
+                           const hal::LidarScan& scan, double lidar_mount_height, const GridMap& map,
+                           const GroundingConfig& cfg) {
+  GroundingResult r;
+  if (box.width() <= 0 || box.height() <= 0 || camera.width <= 0 || camera.height <= 0 || camera.hfov <= 0)
+    return r;
+  const double centre_u = 0.5 * (box.x_min + box.x_max);  // continuous coordinates
+  const double centre_v = 0.5 * (box.y_min + box.y_max);
+  r.bearing = wrap_angle(body.yaw + camera.yaw_offset + pixel_bearing(camera, centre_u - 0.5));
+  const double elevation = pixel_elevation(camera, centre_v - 0.5);
+  const double camera_z = body.z + camera.mount_height;
+
+  // The frustum: world points whose projection falls inside the box.
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  const double cy = std::cos(body.yaw), sy = std::sin(body.yaw);
+  const double lidar_z = body.z + lidar_mount_height;
+  for (const auto& p : scan.points) {
+    const double wx = body.x + cy * p.x - sy * p.y;
+    const double wy = body.y + sy * p.x + cy * p.y;
+    const double wz = lidar_z + p.z;
+    if (wz < kFloorZ) continue;
+    if (std::hypot(wx - body.x, wy - body.y) > cfg.max_range) continue;
+    const auto ip = project_world_point(camera, body, wx, wy, wz);
+    if (!ip || ip->u < box.x_min || ip->u > box.x_max || ip->v < box.y_min || ip->v > box.y_max) continue;
+    cloud->push_back(pcl::PointXYZ(static_cast<float>(wx), static_cast<float>(wy), static_cast<float>(wz)));
+  }
+  r.points = static_cast<int>(cloud->size());
+
+  if (static_cast<int>(cloud->size()) >= cfg.min_points) {
+    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
+    tree->setInputCloud(cloud);
+    std::vector<pcl::PointIndices> clusters;
+    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
+    ec.setClusterTolerance(cfg.cluster_tolerance);
+    ec.setMinClusterSize(std::max(1, cfg.min_points));
+    ec.setMaxClusterSize(std::numeric_limits<int>::max());
+    ec.setSearchMethod(tree);
+    ec.setInputCloud(cloud);
+    ec.extract(clusters);
+    double best_range = std::numeric_limits<double>::infinity();
+    for (const auto& cl : clusters) {
+      std::vector<double> ranges, heights;
+      ranges.reserve(cl.indices.size());
+      heights.reserve(cl.indices.size());
+      for (int i : cl.indices) {
+        const auto& q = (*cloud)[static_cast<size_t>(i)];
+        ranges.push_back(std::hypot(q.x - body.x, q.y - body.y));
+        heights.push_back(q.z);
+      }
+      const double range = median(ranges);
+      if (range < best_range) {
+        best_range = range;
+        r.range = range;
+        r.z = median(heights);
+        r.points = static_cast<int>(cl.indices.size());
+      }
+    }
+    if (std::isfinite(best_range)) {
+      r.ok = true;
+      r.position = {body.x + r.range * std::cos(r.bearing), body.y + r.range * std::sin(r.bearing)};
+      return r;
+    }
+  }
+
+  // Too few points (or no cluster): the map along the box centre's bearing.
+  const auto hit = cast_map_ray(map, {body.x, body.y}, r.bearing, cfg.max_range);
+  if (!hit) return r;
+  r.ok = true;
+  r.ray_fallback = true;
+  r.position = *hit;
+  r.range = std::hypot(hit->x - body.x, hit->y - body.y);
+  r.z = camera_z + r.range * std::tan(elevation);
+  return r;
+}
+
+}  // namespace dvlc::onboard
