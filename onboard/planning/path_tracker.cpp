@@ -47,6 +47,18 @@ hal::Vec2 PathTracker::at(double s) const {
   return {pts_[i].x + u * (pts_[i + 1].x - pts_[i].x), pts_[i].y + u * (pts_[i + 1].y - pts_[i].y)};
 }
 
+std::vector<hal::Vec2> PathTracker::slice(double s0, double s1) const {
+  std::vector<hal::Vec2> out;
+  if (pts_.empty()) return out;
+  s0 = std::clamp(s0, 0.0, length());
+  s1 = std::clamp(s1, s0, length());
+  out.push_back(at(s0));
+  for (size_t i = 0; i < pts_.size(); ++i)
+    if (cum_[i] > s0 + 1e-9 && cum_[i] < s1 - 1e-9) out.push_back(pts_[i]);
+  if (s1 > s0 + 1e-9) out.push_back(at(s1));
+  return out;
+}
+
 hal::Vec2 PathTracker::tangent(double s) const {
   if (pts_.size() < 2) return {1, 0};
   const hal::Vec2 a = at(std::max(0.0, s - 0.05)), b = at(std::min(length(), s + 0.05));

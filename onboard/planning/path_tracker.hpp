@@ -25,6 +25,8 @@ class PathTracker {
   double update(hal::Vec2 p, double window = 3.0);
   // Point at arc length s (clamped to the route).
   hal::Vec2 at(double s) const;
+  // The route between arc lengths s0 and s1, with the vertices in between.
+  std::vector<hal::Vec2> slice(double s0, double s1) const;
   // Unit tangent at arc length s.
   hal::Vec2 tangent(double s) const;
 
