@@ -151,7 +151,7 @@ std::vector<float> pixel_distances(const hal::Image& img, int u0, int v0) {
   buckets[0].push_back(start);
   size_t pending = 1;
   const auto relax = [&](Entry n, float nd) {
-    if (!(flags[n.padded] & kPassable) || (flags[n.padded] & kSettled) || nd >= dist[n.plain]) return;
+    if (flags[n.padded] != kPassable || nd >= dist[n.plain]) return;  // blocked, settled, or no better
     dist[n.plain] = nd;
     buckets[static_cast<size_t>(nd) % 3].push_back(n);
     ++pending;

@@ -161,3 +161,25 @@ TEST(ColourBlobs, EmptyImage) {
   EXPECT_TRUE(find_colour_blobs(hal::Image{}).empty());
   EXPECT_FALSE(find_closed_door(hal::Image{}).has_value());
 }
+
+TEST(ColourBlobs, SameClassFarApartStaysTwoAndOtherColoursAreNotBridged) {
+  hal::Image img = make_image(200, 100, kWallGrey);
+  const hal::Rgb red{255, 0, 0};
+  fill_rect(img, 10, 10, 40, 40, red);
+  fill_rect(img, 40 + kBlobMaxGap + 1, 10, 80, 40, red);  // one pixel more than a bridgeable gap
+  EXPECT_EQ(find_colour_blobs(img).size(), 2u);
+  fill_rect(img, 40, 10, 40 + kBlobMaxGap + 1, 40, {255, 255, 255});
+  fill_rect(img, 40, 20, 41, 21, red);  // a speck in the gap: now everything is within reach
+  EXPECT_EQ(find_colour_blobs(img).size(), 1u);
+
+  hal::Image two = make_image(200, 100, kWallGrey);
+  fill_rect(two, 10, 10, 40, 40, red);
+  fill_rect(two, 42, 10, 80, 40, red);
+  fill_rect(two, 40, 10, 42, 40, {0, 0, 255});  // a tv-blue strip between: not a gap
+  const auto blobs = find_colour_blobs(two, 1);
+  ASSERT_EQ(blobs.size(), 3u);
+  EXPECT_EQ(blobs[0].name, "clock");
+  EXPECT_EQ(blobs[0].box.x_min, 42);
+  EXPECT_EQ(blobs[1].name, "clock");
+  EXPECT_EQ(blobs[2].name, "tv");
+}

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <queue>
+#include <random>
 #include <cmath>
 
 #include "onboard/mapping/minimap_legend.hpp"
@@ -190,4 +192,61 @@ TEST(PixelDistances, FullMinimapIsFast) {
   for (int i = 0; i < kRuns; ++i) (void)read_minimap(img);
   std::printf("read_minimap 640x480: %.2f ms per call\n",
               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count() / kRuns);
+}
+
+namespace {
+
+// Plain Dijkstra with a binary heap, same rules, for comparison.
+std::vector<float> reference_distances(const hal::Image& img, int u0, int v0) {
+  const int w = img.width, h = img.height;
+  std::vector<uint8_t> pass(static_cast<size_t>(w) * h);
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const uint8_t* p = img.at(u, v);
+      pass[v * w + u] = hal::Rgb{p[0], p[1], p[2]} == mm::kExplored;
+    }
+  pass[v0 * w + u0] = 1;
+  std::vector<double> d(pass.size(), INFINITY);
+  using Q = std::pair<double, int>;
+  std::priority_queue<Q, std::vector<Q>, std::greater<>> q;
+  d[v0 * w + u0] = 0;
+  q.push({0, v0 * w + u0});
+  while (!q.empty()) {
+    auto [dd, p] = q.top();
+    q.pop();
+    if (dd > d[p]) continue;
+    const int u = p % w, v = p / w;
+    for (int dv = -1; dv <= 1; ++dv)
+      for (int du = -1; du <= 1; ++du) {
+        if (!du && !dv) continue;
+        const int uu = u + du, vv = v + dv;
+        if (uu < 0 || vv < 0 || uu >= w || vv >= h || !pass[vv * w + uu]) continue;
+        if (du && dv && !pass[v * w + uu] && !pass[vv * w + u]) continue;
+        const double nd = dd + (du && dv ? std::sqrt(2.0) : 1.0);
+        if (nd < d[vv * w + uu]) {
+          d[vv * w + uu] = nd;
+          q.push({nd, vv * w + uu});
+        }
+      }
+  }
+  std::vector<float> out(d.size());
+  for (size_t i = 0; i < d.size(); ++i) out[i] = std::isfinite(d[i]) ? static_cast<float>(d[i]) : -1.0f;
+  return out;
+}
+
+}  // namespace
+
+TEST(PixelDistances, MatchesPlainDijkstraOnRandomMazes) {
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int w = 5 + static_cast<int>(rng() % 60), h = 5 + static_cast<int>(rng() % 40);
+    hal::Image img = make_image(w, h, mm::kExplored);
+    const int walls = static_cast<int>(rng() % (w * h / 2 + 1));
+    for (int k = 0; k < walls; ++k) put(img, static_cast<int>(rng() % w), static_cast<int>(rng() % h), mm::kWall);
+    const int u0 = static_cast<int>(rng() % w), v0 = static_cast<int>(rng() % h);
+    const auto got = pixel_distances(img, u0, v0);
+    const auto want = reference_distances(img, u0, v0);
+    ASSERT_EQ(got.size(), want.size());
+    for (size_t i = 0; i < got.size(); ++i) ASSERT_NEAR(got[i], want[i], 1e-3) << "trial " << trial << " pixel " << i;
+  }
 }
