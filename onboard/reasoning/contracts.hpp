@@ -151,4 +151,19 @@ std::optional<RobotDescription> robot_description_from_json(const Json& j);
 Json history_to_json(const std::vector<HistoryEntry>& h);
 std::vector<HistoryEntry> history_from_json(const Json& j);
 
+// Replies as JSON with the contract's field names (areaType,
+// task_assign_feedback, task_over_reason, bounding_box as [x0,y0,x1,y1]).
+// Used by the built-in reasoner and by tests; added to the architect's API.
+Json box_json(const BoundingBox& b);
+Json to_json(const RoomClassificationReply& r);
+Json to_json(const PlaceSelectionReply& r);
+Json to_json(const LeaderReply& r);
+Json to_json(const FollowerReply& r);
+Json to_json(const ExplorationReply& r);
+Json to_json(const GroundingReply& r);
+Json to_json(const VerificationReply& r);
+Json to_json(const BlockedDoorReply& r);
+Json to_json(const TaskSummaryReply& r);
+Json to_json(const TerminationReply& r);
+
 }  // namespace dvlc::onboard

@@ -1,0 +1,54 @@
+#pragma once
+// A Reasoner from an ImmediateAnswerer plus a latency model on an injected
+// clock: the answer is computed at submit, but poll() hands it out only once
+// clock.now() >= submit time + latency. Latency per call = mean (per prompt
+// type, else the default) x (1 + jitter x u), u uniform in [-1, 1) from a
+// counter-based hash of (seed, call number): deterministic for a seed and
+// the order of calls.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "hal/clock.hpp"
+#include "onboard/reasoning/reasoner.hpp"
+
+namespace dvlc::onboard {
+
+struct LatencyModel {
+  double mean_s = 2.0;
+  std::map<PromptType, double> mean_by_type_s;  // overrides mean_s
+  double jitter = 0.3;                          // +-30 %
+  uint64_t seed = 1;
+  double mean_for(PromptType t) const;
+};
+
+class LatencyReasoner final : public Reasoner {
+ public:
+  LatencyReasoner(std::unique_ptr<ImmediateAnswerer> answerer, const hal::Clock& clock, LatencyModel model = {});
+  Ticket submit(ReasonerRequest request) override;
+  std::optional<ReasonerReply> poll(Ticket ticket) override;
+  void cancel(Ticket ticket) override;
+  const ReasonerStats& stats() const override { return stats_; }
+  std::string name() const override;
+
+  size_t pending() const { return pending_.size(); }
+  // The latency the next call of type t will get (for tests and planning).
+  hal::Duration peek_latency(PromptType t) const;
+
+ private:
+  hal::Duration latency_for(PromptType t, uint64_t call) const;
+  struct Pending {
+    hal::Time ready{0};
+    ReasonerReply reply;
+  };
+  std::unique_ptr<ImmediateAnswerer> answerer_;
+  const hal::Clock& clock_;
+  LatencyModel model_;
+  Ticket next_ = 1;
+  uint64_t call_ = 0;
+  std::map<Ticket, Pending> pending_;
+  ReasonerStats stats_;
+};
+
+}  // namespace dvlc::onboard

@@ -1,0 +1,360 @@
+#include "onboard/reasoning/task_language.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <map>
+
+#include "hal/object_vocabulary.hpp"
+
+namespace dvlc::onboard {
+
+namespace {
+
+constexpr std::array<std::string_view, 11> kRoomTypes = {"Living Room", "Office",  "Meeting Room", "Storage Room",
+                                                         "Toilet",      "Bathroom", "Garage",      "Bedroom",
+                                                         "Kitchen",     "Corridor", "Ward"};
+
+struct Entry {
+  std::vector<std::string> tokens;  // singular forms
+  TargetKind kind;
+  std::string cls;   // object class (Object, or the alternate of a Room)
+  std::string room;  // room type (Room, or the alternate of an Object)
+};
+
+// Synonyms beyond the class names and labels of the vocabulary.
+struct Syn {
+  std::string_view phrase, cls;
+};
+constexpr Syn kObjectSynonyms[] = {
+    {"survivor", "person"},      {"victim", "person"},         {"casualty", "person"},
+    {"injured person", "person"}, {"injured", "person"},        {"wounded", "person"},
+    {"human", "person"},         {"man", "person"},            {"woman", "person"},
+    {"child", "person"},         {"kid", "person"},            {"patient", "person"},
+    {"resident", "person"},      {"occupant", "person"},       {"civilian", "person"},
+    {"someone", "person"},       {"somebody", "person"},       {"anyone", "person"},
+    {"television", "tv"},        {"telly", "tv"},              {"tv set", "tv"},
+    {"couch", "sofa"},           {"settee", "sofa"},           {"fridge", "refrigerator"},
+    {"gurney", "stretcher"},     {"wall clock", "clock"},      {"timepiece", "clock"},
+    {"mug", "cup"},              {"cooker", "stove"},          {"oven", "stove"},
+    {"hob", "stove"},            {"basin", "sink"},            {"washbasin", "sink"},
+    {"tub", "bathtub"},          {"bath", "bathtub"},          {"bath tub", "bathtub"},
+    {"closet", "wardrobe"},      {"armoire", "wardrobe"},      {"bike", "bicycle"},
+    {"vehicle", "car"},          {"automobile", "car"},        {"tool box", "toolbox"},
+    {"tool", "toolbox"},         {"tool kit", "toolbox"},      {"houseplant", "plant"},
+    {"potted plant", "plant"},   {"flower", "plant"},          {"notebook computer", "laptop"},
+    {"pc", "computer"},          {"desktop", "computer"},      {"desktop computer", "computer"},
+    {"white board", "whiteboard"}, {"blackboard", "whiteboard"}, {"cupboard", "cabinet"},
+    {"file cabinet", "cabinet"}, {"filing cabinet", "cabinet"}, {"washing machine", "washing_machine"},
+    {"patient bed", "hospital_bed"}, {"medical bed", "hospital_bed"}, {"wheel chair", "wheelchair"},
+    {"cart", "medical_cart"},    {"trolley", "medical_cart"},  {"iv pole", "iv_stand"},
+    {"drip stand", "iv_stand"},  {"drip", "iv_stand"},         {"extinguisher", "fire_extinguisher"},
+    {"bag", "backpack"},         {"rucksack", "backpack"},     {"knapsack", "backpack"},
+    {"box", "crate"},            {"drum", "barrel"},           {"debris", "rubble"},
+    {"screen", "monitor"},       {"display", "monitor"},       {"bookcase", "bookshelf"},
+    {"shelf", "bookshelf"},      {"book shelf", "bookshelf"},  {"seat", "chair"},
+    {"stool", "chair"},          {"dining table", "table"},    {"floor lamp", "lamp"},
+};
+struct RoomSyn {
+  std::string_view phrase, room, alt_cls;
+};
+constexpr RoomSyn kRoomSynonyms[] = {
+    {"living room", "Living Room", ""}, {"lounge", "Living Room", ""},     {"sitting room", "Living Room", ""},
+    {"family room", "Living Room", ""}, {"den", "Living Room", ""},        {"parlour", "Living Room", ""},
+    {"parlor", "Living Room", ""},      {"office", "Office", ""},          {"study", "Office", ""},
+    {"workspace", "Office", ""},        {"meeting room", "Meeting Room", ""}, {"conference room", "Meeting Room", ""},
+    {"boardroom", "Meeting Room", ""},  {"board room", "Meeting Room", ""}, {"storage room", "Storage Room", ""},
+    {"storage", "Storage Room", ""},    {"storeroom", "Storage Room", ""}, {"store room", "Storage Room", ""},
+    {"utility room", "Storage Room", ""}, {"pantry", "Storage Room", ""},  {"warehouse", "Storage Room", ""},
+    {"restroom", "Toilet", "toilet"},   {"washroom", "Toilet", "toilet"},  {"lavatory", "Toilet", "toilet"},
+    {"wc", "Toilet", "toilet"},         {"loo", "Toilet", "toilet"},       {"water closet", "Toilet", "toilet"},
+    {"toilet room", "Toilet", "toilet"}, {"bathroom", "Bathroom", ""},     {"shower room", "Bathroom", ""},
+    {"garage", "Garage", ""},           {"car park", "Garage", ""},        {"carport", "Garage", ""},
+    {"parking", "Garage", ""},          {"parking lot", "Garage", ""},     {"parking garage", "Garage", ""},
+    {"bedroom", "Bedroom", ""},         {"bed room", "Bedroom", ""},       {"sleeping room", "Bedroom", ""},
+    {"dormitory", "Bedroom", ""},       {"kitchen", "Kitchen", ""},        {"kitchenette", "Kitchen", ""},
+    {"galley", "Kitchen", ""},          {"corridor", "Corridor", ""},      {"hallway", "Corridor", ""},
+    {"hall", "Corridor", ""},           {"passage", "Corridor", ""},       {"passageway", "Corridor", ""},
+    {"aisle", "Corridor", ""},          {"ward", "Ward", ""},              {"patient room", "Ward", ""},
+    {"hospital room", "Ward", ""},      {"sickroom", "Ward", ""},          {"infirmary", "Ward", ""},
+};
+constexpr std::string_view kDoorWords[] = {"door", "doorway", "door panel", "closed door", "blocked door"};
+
+constexpr std::string_view kColours[] = {"red",   "green", "blue",  "yellow", "orange", "purple", "pink",
+                                         "brown", "black", "white", "grey",   "gray",   "silver", "gold",
+                                         "golden", "beige", "cyan", "violet", "dark",   "light"};
+
+std::vector<std::string> singular_tokens(std::string_view phrase) {
+  auto t = tokenize(phrase);
+  for (auto& w : t) w = singular(w);
+  return t;
+}
+
+const std::vector<Entry>& lexicon() {
+  static const std::vector<Entry> lex = [] {
+    std::vector<Entry> v;
+    auto add_obj = [&](std::string_view phrase, std::string_view cls) {
+      const auto* c = hal::find_object_class(cls);
+      std::string alt;
+      if (c && c->room_hint == "Toilet" && cls == "toilet") alt = "Toilet";
+      v.push_back({singular_tokens(phrase), TargetKind::Object, std::string(cls), alt});
+    };
+    for (const auto& c : hal::object_classes()) {
+      std::string n(c.name);
+      std::replace(n.begin(), n.end(), '_', ' ');
+      add_obj(n, c.name);
+      if (c.label != n) add_obj(c.label, c.name);
+    }
+    for (const auto& s : kObjectSynonyms) add_obj(s.phrase, s.cls);
+    for (const auto& s : kRoomSynonyms)
+      v.push_back({singular_tokens(s.phrase), TargetKind::Room, std::string(s.alt_cls), std::string(s.room)});
+    for (auto d : kDoorWords) v.push_back({singular_tokens(d), TargetKind::Door, "door", ""});
+    // Longest phrases first so that "car park" wins over "car", "living room" over nothing.
+    std::stable_sort(v.begin(), v.end(), [](const Entry& a, const Entry& b) { return a.tokens.size() > b.tokens.size(); });
+    return v;
+  }();
+  return lex;
+}
+
+bool is_quantifier_all(std::string_view w) { return w == "all" || w == "every" || w == "each"; }
+bool is_quantifier_many(std::string_view w) {
+  static constexpr std::string_view kMany[] = {"several", "many",  "multiple", "two",  "three", "four", "five",
+                                               "six",     "seven", "eight",    "nine", "ten",   "both", "some"};
+  if (std::find(std::begin(kMany), std::end(kMany), w) != std::end(kMany)) return true;
+  return !w.empty() && std::all_of(w.begin(), w.end(), ::isdigit) && w != "0" && w != "1";
+}
+
+struct VerbInfo {
+  std::string_view canonical, operation;
+};
+std::optional<VerbInfo> verb_of(const std::vector<std::string>& t, size_t i, size_t& len) {
+  const std::string& w = t[i];
+  const std::string next = i + 1 < t.size() ? t[i + 1] : "";
+  len = 1;
+  if ((w == "look" || w == "search" || w == "hunt") && next == "for") return len = 2, VerbInfo{"search", ""};
+  if (w == "pick" || w == "grab" || w == "bring" || w == "fetch" || w == "retrieve" || w == "carry" ||
+      w == "collect" || w == "take" || w == "get" || w == "deliver" || w == "lift" || w == "acquire" ||
+      w == "grasp" || w == "obtain") {
+    if (w == "pick" && next == "up") len = 2;
+    return VerbInfo{"pick_up", "pick_up"};
+  }
+  if (w == "open" || w == "unlock") return VerbInfo{"open", "open_door"};
+  if (w == "place" || w == "put" || w == "drop" || w == "leave") return VerbInfo{"place", ""};
+  static constexpr std::pair<std::string_view, std::string_view> kFind[] = {
+      {"find", "find"},       {"locate", "locate"},   {"search", "search"},   {"seek", "search"},
+      {"check", "check"},     {"inspect", "inspect"}, {"examine", "inspect"}, {"explore", "explore"},
+      {"identify", "find"},   {"detect", "find"},     {"spot", "find"},       {"visit", "check"},
+      {"reach", "check"},     {"rescue", "find"},     {"count", "find"},      {"look", "search"},
+      {"scan", "search"},     {"survey", "search"},   {"go", "check"},        {"discover", "find"}};
+  for (const auto& [k, c] : kFind)
+    if (w == k) return VerbInfo{c, ""};
+  if ((w == "is" || w == "are") && next == "there") return len = 2, VerbInfo{"find", ""};
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::span<const std::string_view> room_types() { return kRoomTypes; }
+
+bool is_room_type(std::string_view type) {
+  return std::find(kRoomTypes.begin(), kRoomTypes.end(), type) != kRoomTypes.end();
+}
+
+bool is_colour_word(std::string_view w) { return std::find(std::begin(kColours), std::end(kColours), w) != std::end(kColours); }
+
+std::vector<std::string> tokenize(std::string_view text) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char ch : text) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if (std::isalnum(c)) {
+      cur.push_back(static_cast<char>(std::tolower(c)));
+    } else if (!cur.empty()) {
+      out.push_back(std::move(cur));
+      cur.clear();
+    }
+  }
+  if (!cur.empty()) out.push_back(std::move(cur));
+  return out;
+}
+
+std::string singular(std::string_view word) {
+  static const std::map<std::string_view, std::string_view> kIrregular = {
+      {"people", "person"}, {"persons", "person"}, {"men", "man"},         {"women", "woman"},
+      {"children", "child"}, {"shelves", "shelf"}, {"knives", "knife"},    {"casualties", "casualty"},
+      {"buses", "bus"},     {"glasses", "glass"},  {"wc", "wc"},           {"gas", "gas"},
+      {"series", "series"}, {"debris", "debris"},  {"bus", "bus"},         {"ruins", "ruin"}};
+  std::string w(word);
+  if (auto it = kIrregular.find(w); it != kIrregular.end()) return std::string(it->second);
+  auto ends = [&](std::string_view s) { return w.size() > s.size() + 1 && w.ends_with(s); };
+  if (ends("ies")) return w.substr(0, w.size() - 3) + "y";
+  if (ends("ches") || ends("shes") || ends("sses") || ends("xes") || ends("zes")) return w.substr(0, w.size() - 2);
+  if (ends("s") && !ends("ss") && !ends("us") && !ends("is")) return w.substr(0, w.size() - 1);
+  return w;
+}
+
+std::string plural_noun(const std::string& noun) {
+  if (noun == "person") return "people";
+  if (noun == "man") return "men";
+  if (noun == "woman") return "women";
+  if (noun == "child") return "children";
+  auto ends = [&](std::string_view s) { return noun.ends_with(s); };
+  if (ends("s") || ends("x") || ends("z") || ends("ch") || ends("sh")) return noun + "es";
+  if (ends("f")) return noun.substr(0, noun.size() - 1) + "ves";
+  if (noun.size() > 1 && ends("y") && std::string_view("aeiou").find(noun[noun.size() - 2]) == std::string::npos)
+    return noun.substr(0, noun.size() - 1) + "ies";
+  return noun + "s";
+}
+
+std::vector<Mention> find_mentions(std::string_view text) {
+  const auto raw = tokenize(text);
+  std::vector<std::string> sing(raw.size());
+  for (size_t i = 0; i < raw.size(); ++i) sing[i] = singular(raw[i]);
+  std::vector<Mention> out;
+  for (size_t i = 0; i < raw.size();) {
+    const Entry* hit = nullptr;
+    for (const auto& e : lexicon()) {
+      const size_t n = e.tokens.size();
+      if (i + n > raw.size()) continue;
+      bool ok = true;
+      for (size_t k = 0; k < n && ok; ++k) ok = e.tokens[k] == sing[i + k] || e.tokens[k] == raw[i + k];
+      if (ok) {
+        hit = &e;
+        break;
+      }
+    }
+    if (!hit) {
+      ++i;
+      continue;
+    }
+    Mention m;
+    m.kind = hit->kind;
+    m.object_class = hit->cls;
+    m.room_type = hit->room;
+    m.token = i;
+    m.length = hit->tokens.size();
+    const std::string& last = raw[i + m.length - 1];
+    m.plural = last != sing[i + m.length - 1] && last != hit->tokens.back();
+    for (size_t k = 0; k < m.length; ++k) m.word += (k ? " " : "") + sing[i + k];
+    for (size_t back = 1; back <= 2 && back <= i; ++back)
+      if (is_colour_word(raw[i - back])) {
+        m.colour = raw[i - back];
+        break;
+      }
+    out.push_back(std::move(m));
+    i += hit->tokens.size();
+  }
+  return out;
+}
+
+std::optional<std::string> object_class_of(std::string_view phrase) {
+  const auto ms = find_mentions(phrase);
+  for (const auto& m : ms)
+    if (m.kind == TargetKind::Object) return m.object_class;
+  return std::nullopt;
+}
+
+std::optional<std::string> room_type_of(std::string_view phrase) {
+  if (is_room_type(phrase)) return std::string(phrase);
+  for (const auto& m : find_mentions(phrase))
+    if (m.kind == TargetKind::Room) return m.room_type;
+  return std::nullopt;
+}
+
+std::string class_label(std::string_view object_class) {
+  if (const auto* c = hal::find_object_class(object_class)) return std::string(c->label);
+  return std::string(object_class);
+}
+
+std::string room_hint(std::string_view object_class) {
+  if (const auto* c = hal::find_object_class(object_class)) return std::string(c->room_hint);
+  return {};
+}
+
+std::string TaskTarget::name() const {
+  switch (kind) {
+    case TargetKind::Object: return class_label(object_class);
+    case TargetKind::Room: return room_type;
+    case TargetKind::Door: return "door";
+  }
+  return word;
+}
+
+std::vector<std::string> TaskSpec::operations() const {
+  std::vector<std::string> out;
+  for (const auto& t : targets)
+    if (t.operate() && std::find(out.begin(), out.end(), t.operation) == out.end()) out.push_back(t.operation);
+  return out;
+}
+
+TaskSpec parse_instruction(std::string_view text) {
+  TaskSpec spec;
+  const auto tokens = tokenize(text);
+  const auto mentions = find_mentions(text);
+  // The verb in force at each token, and pronoun objects of operation verbs.
+  std::vector<std::string_view> op_at(tokens.size());
+  std::string_view op;
+  std::vector<std::pair<size_t, std::string_view>> pronoun_ops;  // token of "it"/"them", operation
+  for (size_t i = 0; i < tokens.size();) {
+    size_t len = 1;
+    if (auto v = verb_of(tokens, i, len)) {
+      if (std::find(spec.verbs.begin(), spec.verbs.end(), v->canonical) == spec.verbs.end())
+        spec.verbs.emplace_back(v->canonical);
+      op = v->operation;
+      for (size_t k = i + len; k < tokens.size() && k <= i + len + 1; ++k)
+        if (tokens[k] == "it" || tokens[k] == "them" || tokens[k] == "this" || tokens[k] == "those")
+          pronoun_ops.emplace_back(k, op);
+    }
+    for (size_t k = 0; k < len && i + k < tokens.size(); ++k) op_at[i + k] = op;
+    i += len;
+  }
+  auto add = [&](TaskTarget t) {
+    for (auto& e : spec.targets)
+      if (e.kind == t.kind && e.object_class == t.object_class && e.room_type == t.room_type) {
+        e.plural = e.plural || t.plural;
+        if (e.operation.empty()) e.operation = t.operation;
+        if (e.colour.empty()) e.colour = t.colour;
+        return;
+      }
+    spec.targets.push_back(std::move(t));
+  };
+  for (size_t mi = 0; mi < mentions.size(); ++mi) {
+    const Mention& m = mentions[mi];
+    // "garage door": a room word right before a door word qualifies the door.
+    if (m.kind == TargetKind::Room && mi + 1 < mentions.size() && mentions[mi + 1].kind == TargetKind::Door &&
+        mentions[mi + 1].token == m.token + m.length)
+      continue;
+    TaskTarget t;
+    t.kind = m.kind;
+    t.object_class = m.object_class;
+    t.room_type = m.room_type;
+    t.word = m.word;
+    t.colour = m.colour;
+    t.plural = m.plural;
+    for (size_t back = 1; back <= 3 && back <= m.token; ++back) {
+      const std::string& w = tokens[m.token - back];
+      if (is_quantifier_all(w) || is_quantifier_many(w)) t.plural = true;
+      if (w == "a" || w == "an" || w == "and" || w == "or") break;
+    }
+    const std::string_view o = op_at[m.token];
+    if (m.kind == TargetKind::Door && o == "open_door") t.operation = "open_door";
+    if (m.kind == TargetKind::Object && o == "pick_up") t.operation = "pick_up";
+    add(std::move(t));
+  }
+  // "find the clock and pick it up": the pronoun takes the last object before it.
+  for (const auto& [tok, pop] : pronoun_ops) {
+    if (pop.empty()) continue;
+    const Mention* last = nullptr;
+    for (const auto& m : mentions)
+      if (m.token < tok && (m.kind == TargetKind::Object || m.kind == TargetKind::Door)) last = &m;
+    if (!last) continue;
+    for (auto& t : spec.targets)
+      if (t.kind == last->kind && t.object_class == last->object_class && t.operation.empty()) {
+        if (t.kind == TargetKind::Door && pop == "open_door") t.operation = "open_door";
+        if (t.kind == TargetKind::Object && pop == "pick_up") t.operation = "pick_up";
+      }
+  }
+  return spec;
+}
+
+}  // namespace dvlc::onboard
