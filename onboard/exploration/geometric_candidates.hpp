@@ -28,13 +28,14 @@ struct CandidateConfig {
   double tau_m = 0.8;     // merge distance (m)
   double tau_dist = 1.0;  // teammate fusion distance (m)
   int min_cluster_cells = 3;
+  int min_sector_rays = 2;  // a feasible sector narrower than this is a leak, not a way out
 };
 
 std::vector<Candidate> extract_geometric_candidates(const GridMap& map, const RoomSegmentation& rooms,
                                                     const CandidateConfig& cfg);
 
 // K_t = Dedup(K_i ∪ K_o): a received candidate joins only when farther than
-// tau_dist from every local one.
+// tau_dist from every local one. Ids are renumbered 0..n-1 (local first).
 std::vector<Candidate> fuse_candidates(std::vector<Candidate> local, const std::vector<Candidate>& received,
                                        double tau_dist);
 
@@ -43,7 +44,8 @@ std::vector<Candidate> fuse_candidates(std::vector<Candidate> local, const std::
 std::vector<Candidate> frontier_candidates(const GridMap& map, const CandidateConfig& cfg);
 
 // Unknown cells within `radius` that a sensor at p could see (line of sight
-// over free/unknown cells): the greedy baseline's expected coverage.
+// over free/unknown cells): the greedy baseline's expected coverage, as a
+// number of cells.
 double expected_coverage(const GridMap& map, hal::Vec2 p, double radius);
 
 }  // namespace dvlc::onboard

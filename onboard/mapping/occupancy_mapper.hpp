@@ -12,10 +12,22 @@
 namespace dvlc::onboard {
 
 struct MapperConfig {
-  double voxel = 0.1;       // octree resolution (m), equal to the grid's
+  double voxel = 0.1;       // octree resolution (m); the grid's resolution is used (they must agree)
   double max_range = 12.0;  // rays longer than this are cut (free up to it)
   double min_z = 0.15;      // obstacle band for the 2D projection (m)
   double max_z = 2.0;
+  // Every point_stride-th point of a scan is inserted (1 = all). The band
+  // between min_z and max_z is ray cast in full; outside it only the
+  // endpoints are stored, which is all the 2D projection needs.
+  int point_stride = 2;
+};
+
+struct MapperStats {
+  uint64_t scans = 0;
+  uint64_t points = 0;          // points inserted (after the stride)
+  uint64_t voxel_updates = 0;   // octree node updates
+  uint64_t cells_changed = 0;   // own 2D cells whose value changed
+  uint64_t cells_fused = 0;     // teammates' cells received
 };
 
 class OccupancyMapper {
@@ -35,6 +47,9 @@ class OccupancyMapper {
   // Marks a disc as free (the robot's own footprint; a door just opened).
   void clear_disc(hal::Vec2 centre, double radius);
   size_t memory_bytes() const;
+  const MapperStats& stats() const;
+  // Own observations only (what take_delta reports), before fusion.
+  Cell own_at(CellIndex c) const;
 
  private:
   struct Impl;

@@ -1,0 +1,261 @@
+// OccupancyMapper: an OctoMap octree for the 3D occupancy, and a per-column
+// summary of the obstacle band that makes the 2D projection O(1) per voxel
+// update.
+//
+// For every grid cell (an octree column; the octree's resolution is the
+// grid's) we keep three bit masks over the voxels of the band [min_z, max_z]:
+// which were ever observed, which are occupied now, and which are saturated
+// (their log-odds sit at a clamping bound, so a further observation of the
+// same kind changes nothing: OctoMap itself would abort early). A column is
+// occupied when any band voxel is occupied, free when one was observed, and
+// unknown otherwise. Saturated voxels are skipped, so a scan of a known room
+// costs the ray traversal plus the few voxels that actually change.
+#include "onboard/mapping/occupancy_mapper.hpp"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+namespace dvlc::onboard {
+
+struct OccupancyMapper::Impl {
+  Impl(const GridSpec& g, const MapperConfig& c) : cfg(c), tree(g.resolution), grid(g) {
+    const size_t n = static_cast<size_t>(g.width) * g.height;
+    own.assign(n, Cell::Unknown);
+    team.assign(n, Cell::Unknown);
+    known.assign(n, 0);
+    occ.assign(n, 0);
+    sat.assign(n, 0);
+    scan_occ.assign(n, 0);
+    scan_free.assign(n, 0);
+    touched_flag.assign(n, 0);
+    changed_flag.assign(n, 0);
+    // key -> cell offsets: the centre of key k lies in cell k - off.
+    const double r = g.resolution;
+    const double half = 32768.0;  // OctoMap's tree_max_val at depth 16
+    kx_off = -static_cast<int>(std::floor(0.5 - half - g.origin_x / r + 1e-9));
+    ky_off = -static_cast<int>(std::floor(0.5 - half - g.origin_y / r + 1e-9));
+    zk0 = tree.coordToKey(c.min_z);
+    const int zk1 = tree.coordToKey(std::max(c.max_z, c.min_z));
+    nz = std::clamp(zk1 - zk0 + 1, 1, 64);
+    z_lo = tree.keyToCoord(zk0) - r / 2;
+    z_hi = tree.keyToCoord(static_cast<octomap::key_type>(zk0 + nz - 1)) + r / 2;
+    min_log = tree.getClampingThresMinLog();
+    max_log = tree.getClampingThresMaxLog();
+  }
+
+  MapperConfig cfg;
+  octomap::OcTree tree;
+  GridMap grid;                 // own fused with teammates'
+  std::vector<Cell> own, team;  // the two layers
+  std::vector<uint64_t> known, occ, sat;
+  std::vector<uint64_t> scan_occ, scan_free;
+  std::vector<uint32_t> touched;
+  std::vector<uint8_t> touched_flag;
+  std::vector<uint32_t> changed;
+  std::vector<uint8_t> changed_flag;
+  octomap::KeyRay ray;
+  int kx_off = 0, ky_off = 0, zk0 = 0, nz = 1;
+  double z_lo = 0, z_hi = 0;
+  float min_log = 0, max_log = 0;
+  MapperStats stats;
+
+  uint64_t all_levels() const { return nz >= 64 ? ~uint64_t{0} : ((uint64_t{1} << nz) - 1); }
+
+  static Cell merge(Cell own_v, Cell team_v) {
+    if (own_v == Cell::Occupied || team_v == Cell::Occupied) return Cell::Occupied;
+    if (own_v == Cell::Free || team_v == Cell::Free) return Cell::Free;
+    return Cell::Unknown;
+  }
+
+  void set_own(size_t i, Cell v) {
+    if (own[i] == v) return;
+    own[i] = v;
+    ++stats.cells_changed;
+    if (!changed_flag[i]) {
+      changed_flag[i] = 1;
+      changed.push_back(static_cast<uint32_t>(i));
+    }
+    grid.cells()[i] = merge(own[i], team[i]);
+  }
+
+  void project(size_t i) {
+    set_own(i, occ[i] ? Cell::Occupied : (known[i] ? Cell::Free : Cell::Unknown));
+  }
+
+  // Marks a band voxel of this scan; false when outside the band or grid.
+  bool mark(const octomap::OcTreeKey& k, bool occupied) {
+    const int lvl = static_cast<int>(k[2]) - zk0;
+    if (lvl < 0 || lvl >= nz) return false;
+    const int cx = static_cast<int>(k[0]) - kx_off, cy = static_cast<int>(k[1]) - ky_off;
+    if (cx < 0 || cy < 0 || cx >= grid.width() || cy >= grid.height()) return true;  // in band, off the map
+    const size_t i = static_cast<size_t>(cy) * grid.width() + cx;
+    if (!touched_flag[i]) {
+      touched_flag[i] = 1;
+      touched.push_back(static_cast<uint32_t>(i));
+    }
+    (occupied ? scan_occ : scan_free)[i] |= uint64_t{1} << lvl;
+    return true;
+  }
+
+  octomap::OcTreeKey key_of(size_t i, int lvl) const {
+    const int cx = static_cast<int>(i % grid.width()), cy = static_cast<int>(i / grid.width());
+    return octomap::OcTreeKey(static_cast<octomap::key_type>(cx + kx_off), static_cast<octomap::key_type>(cy + ky_off),
+                              static_cast<octomap::key_type>(zk0 + lvl));
+  }
+
+  void apply_voxel(size_t i, int lvl, bool occupied) {
+    const uint64_t bit = uint64_t{1} << lvl;
+    const bool is_occ = (occ[i] & bit) != 0;
+    if ((sat[i] & bit) && is_occ == occupied) return;  // clamped: no change possible
+    octomap::OcTreeNode* node = tree.updateNode(key_of(i, lvl), occupied, true);
+    ++stats.voxel_updates;
+    if (!node) return;
+    known[i] |= bit;
+    const float l = node->getLogOdds();
+    if (tree.isNodeOccupied(node))
+      occ[i] |= bit;
+    else
+      occ[i] &= ~bit;
+    if (l <= min_log + 1e-4f || l >= max_log - 1e-4f)
+      sat[i] |= bit;
+    else
+      sat[i] &= ~bit;
+  }
+};
+
+OccupancyMapper::OccupancyMapper(const GridSpec& grid, const MapperConfig& cfg)
+    : impl_(std::make_unique<Impl>(grid, cfg)) {}
+OccupancyMapper::~OccupancyMapper() = default;
+
+void OccupancyMapper::insert_scan(const hal::LidarScan& scan, const hal::Pose& pose) {
+  Impl& m = *impl_;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  const octomap::point3d origin(static_cast<float>(pose.x), static_cast<float>(pose.y), static_cast<float>(pose.z));
+  const size_t stride = static_cast<size_t>(std::max(1, m.cfg.point_stride));
+  const double max_range = m.cfg.max_range;
+  ++m.stats.scans;
+
+  for (size_t pi = 0; pi < scan.points.size(); pi += stride) {
+    const hal::Point3f& q = scan.points[pi];
+    const double range = std::sqrt(double(q.x) * q.x + double(q.y) * q.y + double(q.z) * q.z);
+    if (!(range > 1e-3) || !std::isfinite(range)) continue;
+    ++m.stats.points;
+    const bool hit = range <= max_range;
+    const double f = hit ? 1.0 : max_range / range;
+    const double wx = pose.x + f * (c * q.x - s * q.y);
+    const double wy = pose.y + f * (s * q.x + c * q.y);
+    const double wz = pose.z + f * q.z;
+    const octomap::point3d end(static_cast<float>(wx), static_cast<float>(wy), static_cast<float>(wz));
+
+    if (hit) {
+      octomap::OcTreeKey ek;
+      if (m.tree.coordToKeyChecked(end, ek) && !m.mark(ek, true)) {
+        m.tree.updateNode(ek, true, true);  // outside the band: the 3D map only
+        ++m.stats.voxel_updates;
+      }
+    }
+    // Free space: the part of the ray inside the band.
+    const double dz = wz - pose.z;
+    double t0 = 0, t1 = 1;
+    if (std::abs(dz) < 1e-9) {
+      if (pose.z < m.z_lo || pose.z > m.z_hi) continue;
+    } else {
+      const double ta = (m.z_lo - pose.z) / dz, tb = (m.z_hi - pose.z) / dz;
+      t0 = std::max(0.0, std::min(ta, tb));
+      t1 = std::min(1.0, std::max(ta, tb));
+      if (t0 >= t1) continue;
+    }
+    const octomap::point3d d = end - origin;
+    const octomap::point3d a = origin + d * static_cast<float>(t0);
+    const octomap::point3d b = origin + d * static_cast<float>(t1);
+    if (!m.tree.computeRayKeys(a, b, m.ray)) continue;
+    for (const auto& k : m.ray) m.mark(k, false);
+    if (!hit && t1 >= 1.0) {  // a cut ray is free up to its end
+      octomap::OcTreeKey ek;
+      if (m.tree.coordToKeyChecked(end, ek)) m.mark(ek, false);
+    }
+  }
+
+  // Occupied wins over free within one scan (as in OctoMap's insertPointCloud).
+  for (uint32_t i : m.touched) {
+    const uint64_t o = m.scan_occ[i];
+    uint64_t fr = m.scan_free[i] & ~o;
+    uint64_t ob = o;
+    while (fr) {
+      m.apply_voxel(i, std::countr_zero(fr), false);
+      fr &= fr - 1;
+    }
+    while (ob) {
+      m.apply_voxel(i, std::countr_zero(ob), true);
+      ob &= ob - 1;
+    }
+    m.scan_occ[i] = m.scan_free[i] = 0;
+    m.touched_flag[i] = 0;
+    m.project(i);
+  }
+  m.touched.clear();
+}
+
+void OccupancyMapper::fuse(const MapDeltaMsg& delta) {
+  Impl& m = *impl_;
+  const size_t n = m.own.size();
+  for (const auto& [idx, v] : decode_delta(delta)) {
+    if (idx >= n) continue;
+    ++m.stats.cells_fused;
+    m.team[idx] = v;
+    m.grid.cells()[idx] = Impl::merge(m.own[idx], v);
+  }
+}
+
+MapDeltaMsg OccupancyMapper::take_delta() {
+  Impl& m = *impl_;
+  std::vector<std::pair<uint32_t, Cell>> changes;
+  changes.reserve(m.changed.size());
+  for (uint32_t i : m.changed) {
+    changes.emplace_back(i, m.own[i]);
+    m.changed_flag[i] = 0;
+  }
+  m.changed.clear();
+  return encode_delta(changes);
+}
+
+const GridMap& OccupancyMapper::grid() const { return impl_->grid; }
+
+Cell OccupancyMapper::own_at(CellIndex c) const {
+  return impl_->grid.in_bounds(c) ? impl_->own[impl_->grid.index(c)] : Cell::Unknown;
+}
+
+void OccupancyMapper::clear_disc(hal::Vec2 centre, double radius) {
+  Impl& m = *impl_;
+  const GridMap& g = m.grid;
+  const CellIndex c0 = g.to_cell(centre.x - radius, centre.y - radius);
+  const CellIndex c1 = g.to_cell(centre.x + radius, centre.y + radius);
+  for (int y = std::max(0, c0.y); y <= std::min(g.height() - 1, c1.y); ++y) {
+    for (int x = std::max(0, c0.x); x <= std::min(g.width() - 1, c1.x); ++x) {
+      const hal::Vec2 w = g.to_world({x, y});
+      if (std::hypot(w.x - centre.x, w.y - centre.y) > radius) continue;
+      const size_t i = g.index({x, y});
+      for (int lvl = 0; lvl < m.nz; ++lvl) m.tree.setNodeValue(m.key_of(i, lvl), m.min_log, true);
+      m.known[i] = m.all_levels();
+      m.sat[i] = m.all_levels();
+      m.occ[i] = 0;
+      if (m.team[i] == Cell::Occupied) m.team[i] = Cell::Unknown;
+      m.project(i);
+      m.grid.cells()[i] = Impl::merge(m.own[i], m.team[i]);
+    }
+  }
+}
+
+size_t OccupancyMapper::memory_bytes() const {
+  const Impl& m = *impl_;
+  const size_t n = m.own.size();
+  return m.tree.memoryUsage() + n * (3 * sizeof(Cell) + 5 * sizeof(uint64_t) + 2) +
+         (m.touched.capacity() + m.changed.capacity()) * sizeof(uint32_t);
+}
+
+const MapperStats& OccupancyMapper::stats() const { return impl_->stats; }
+
+}  // namespace dvlc::onboard

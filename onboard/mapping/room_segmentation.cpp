@@ -1,0 +1,191 @@
+// Morphological room segmentation.
+//
+// 1. Free cells form a binary mask (unknown and occupied are not free).
+// 2. The mask is eroded with a disc of radius door_width / 2: every passage
+//    narrower than door_width vanishes, so rooms joined by doors part.
+// 3. The connected components of what remains are the room seeds.
+// 4. Labels grow back from the seeds over free cells, breadth first: first
+//    over the opening (cells covered by a disc centred in a seed), then, for
+//    the corners a disc cannot reach, up to r + 1 steps more but only inside
+//    the rectangle of the opening. A room regains its own floor up to its
+//    walls but does not flood through a doorway into the next space. Free
+//    cells no seed reaches stay unlabelled (-1): doorways, narrow corridors,
+//    partly seen space beyond an opening.
+// 5. Regions smaller than min_room_area are dropped.
+#include "onboard/mapping/room_segmentation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+
+namespace dvlc::onboard {
+
+RoomSegmentation segment_rooms(const GridMap& map, const RoomSegConfig& cfg) {
+  const int w = map.width(), h = map.height();
+  const double res = map.resolution();
+  RoomSegmentation out;
+  out.labels.assign(static_cast<size_t>(w) * h, -1);
+  if (w <= 0 || h <= 0) return out;
+
+  const std::vector<Cell>& cells = map.cells();
+  cv::Mat free_mask(h, w, CV_8U);
+  for (int y = 0; y < h; ++y) {
+    uint8_t* row = free_mask.ptr<uint8_t>(y);
+    for (int x = 0; x < w; ++x) row[x] = cells[static_cast<size_t>(y) * w + x] == Cell::Free ? 255 : 0;
+  }
+  const int r = std::max(1, static_cast<int>(std::lround(cfg.door_width / 2.0 / res)));
+  const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
+  cv::Mat eroded;
+  cv::erode(free_mask, eroded, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  cv::Mat cc;
+  const int n_seeds = cv::connectedComponents(eroded, cc, 8, CV_32S) - 1;  // label 0 is background
+  if (n_seeds <= 0) return out;
+
+  // Phase 1: the opening. Labels spread from the seeds, breadth first, over
+  // the free cells that some disc centred in a seed covers.
+  cv::Mat reach;
+  cv::dilate(eroded, reach, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  std::vector<int>& lab = out.labels;
+  std::vector<uint32_t> frontier, next;
+  for (int y = 0; y < h; ++y) {
+    const int* row = cc.ptr<int>(y);
+    for (int x = 0; x < w; ++x) {
+      if (row[x] > 0) {
+        const size_t i = static_cast<size_t>(y) * w + x;
+        lab[i] = row[x] - 1;
+        frontier.push_back(static_cast<uint32_t>(i));
+      }
+    }
+  }
+  auto is_free = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < w && y < h && cells[static_cast<size_t>(y) * w + x] == Cell::Free;
+  };
+  struct Box {
+    int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1, y1 = -1;
+  };
+  std::vector<Box> box(static_cast<size_t>(n_seeds));
+  // One breadth-first step from `frontier`; `allowed` decides where a label may go.
+  auto grow = [&](auto&& allowed) {
+    next.clear();
+    for (uint32_t i : frontier) {
+      const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!dx && !dy) continue;
+          const int nx = x + dx, ny = y + dy;
+          if (!is_free(nx, ny)) continue;
+          if (dx && dy && !(is_free(x + dx, y) && is_free(x, y + dy))) continue;  // no corner cutting
+          const size_t j = static_cast<size_t>(ny) * w + nx;
+          if (lab[j] >= 0 || !allowed(nx, ny, lab[i])) continue;
+          lab[j] = lab[i];
+          next.push_back(static_cast<uint32_t>(j));
+        }
+      }
+    }
+    frontier.swap(next);
+  };
+  while (!frontier.empty()) grow([&](int x, int y, int) { return reach.at<uint8_t>(y, x) != 0; });
+  for (size_t i = 0; i < lab.size(); ++i) {
+    if (lab[i] < 0) continue;
+    Box& b = box[static_cast<size_t>(lab[i])];
+    const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
+    b.x0 = std::min(b.x0, x);
+    b.y0 = std::min(b.y0, y);
+    b.x1 = std::max(b.x1, x);
+    b.y1 = std::max(b.y1, y);
+  }
+  // Phase 2: the corners the disc cannot reach, up to r + 1 steps further,
+  // but never beyond the region's rectangle: a label does not flow out
+  // through a doorway into the space beyond.
+  frontier.clear();
+  for (size_t i = 0; i < lab.size(); ++i)
+    if (lab[i] >= 0) frontier.push_back(static_cast<uint32_t>(i));
+  for (int step = 0; step <= r && !frontier.empty(); ++step)
+    grow([&](int x, int y, int l) {
+      const Box& b = box[static_cast<size_t>(l)];
+      return x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1;
+    });
+
+  // Region statistics, size filter, renumbering in seed order.
+  struct Acc {
+    int count = 0, min_x = std::numeric_limits<int>::max(), min_y = std::numeric_limits<int>::max(), max_x = -1,
+        max_y = -1;
+    double sx = 0, sy = 0;
+  };
+  std::vector<Acc> acc(static_cast<size_t>(n_seeds));
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const int l = lab[static_cast<size_t>(y) * w + x];
+      if (l < 0) continue;
+      Acc& a = acc[static_cast<size_t>(l)];
+      ++a.count;
+      a.min_x = std::min(a.min_x, x);
+      a.min_y = std::min(a.min_y, y);
+      a.max_x = std::max(a.max_x, x);
+      a.max_y = std::max(a.max_y, y);
+      a.sx += x;
+      a.sy += y;
+    }
+  }
+  std::vector<int> remap(static_cast<size_t>(n_seeds), -1);
+  for (int l = 0; l < n_seeds; ++l) {
+    const Acc& a = acc[static_cast<size_t>(l)];
+    const double area = a.count * res * res;
+    if (a.count == 0 || area < cfg.min_room_area) continue;
+    RoomRegion room;
+    room.id = static_cast<int>(out.rooms.size());
+    room.min_x = a.min_x;
+    room.min_y = a.min_y;
+    room.max_x = a.max_x;
+    room.max_y = a.max_y;
+    room.area_m2 = area;
+    room.centroid = {map.spec().origin_x + (a.sx / a.count + 0.5) * res, map.spec().origin_y + (a.sy / a.count + 0.5) * res};
+    room.area_type = "Unknown";
+    remap[static_cast<size_t>(l)] = room.id;
+    out.rooms.push_back(room);
+  }
+  for (int& l : lab)
+    if (l >= 0) l = remap[static_cast<size_t>(l)];
+  return out;
+}
+
+void attach_descriptions(const GridMap& map, RoomSegmentation& seg, const std::vector<PlacedDescription>& d) {
+  if (seg.rooms.empty()) return;
+  // Distance from a point to a room's bounding rectangle (0 inside it).
+  auto rect_dist = [&](const RoomRegion& r, hal::Vec2 p) {
+    const hal::Vec2 lo = map.to_world({r.min_x, r.min_y}), hi = map.to_world({r.max_x, r.max_y});
+    const double half = map.resolution() / 2;
+    const double dx = std::max({lo.x - half - p.x, 0.0, p.x - hi.x - half});
+    const double dy = std::max({lo.y - half - p.y, 0.0, p.y - hi.y - half});
+    return std::hypot(dx, dy);
+  };
+  std::vector<double> best(seg.rooms.size(), std::numeric_limits<double>::infinity());
+  std::vector<bool> inside_found(seg.rooms.size(), false);
+  // Descriptions inside a room go to that room (the one nearest its centroid wins).
+  for (const auto& pd : d) {
+    const int l = seg.label_at(map, map.to_cell(pd.position.x, pd.position.y));
+    if (l < 0) continue;
+    const RoomRegion& r = seg.rooms[static_cast<size_t>(l)];
+    const double dist = std::hypot(pd.position.x - r.centroid.x, pd.position.y - r.centroid.y);
+    if (dist < best[static_cast<size_t>(l)]) {
+      best[static_cast<size_t>(l)] = dist;
+      inside_found[static_cast<size_t>(l)] = true;
+      seg.rooms[static_cast<size_t>(l)].description = pd.description;
+    }
+  }
+  // A room with none inside takes the nearest description that lies in no room.
+  for (size_t k = 0; k < seg.rooms.size(); ++k) {
+    if (inside_found[k]) continue;
+    for (const auto& pd : d) {
+      if (seg.label_at(map, map.to_cell(pd.position.x, pd.position.y)) >= 0) continue;
+      const double dist = rect_dist(seg.rooms[k], pd.position);
+      if (dist < best[k]) {
+        best[k] = dist;
+        seg.rooms[k].description = pd.description;
+      }
+    }
+  }
+}
+
+}  // namespace dvlc::onboard

@@ -1,0 +1,4 @@
+dvlc_test(NAME test_mapping
+  SOURCES test_map_delta_codec.cpp test_occupancy_mapper.cpp test_room_segmentation.cpp
+          test_geometric_candidates.cpp test_minimap_renderer.cpp
+  DEPS dvlc_onboard_mapping dvlc_onboard_exploration)

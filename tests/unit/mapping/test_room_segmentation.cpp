@@ -1,0 +1,72 @@
+#include <gtest/gtest.h>
+
+#include "onboard/mapping/room_segmentation.hpp"
+#include "tests/unit/mapping/synthetic_maps.hpp"
+
+namespace dvlc::onboard {
+namespace {
+
+using testing::closed_room;
+using testing::door_v;
+using testing::make_grid;
+
+TEST(RoomSegmentation, TwoRoomsJoinedByADoorAreTwoRegions) {
+  GridMap g = make_grid(12, 8);
+  closed_room(g, 1, 1, 5, 5);
+  closed_room(g, 5, 1, 10, 5);
+  door_v(g, 5, 2.5, 3.5);  // a 1 m door in the shared wall
+  const RoomSegmentation seg = segment_rooms(g, RoomSegConfig{});
+  ASSERT_EQ(seg.rooms.size(), 2u);
+  const int left = seg.label_at(g, g.to_cell(3, 3)), right = seg.label_at(g, g.to_cell(7.5, 3));
+  EXPECT_GE(left, 0);
+  EXPECT_GE(right, 0);
+  EXPECT_NE(left, right);
+  // Each region covers its own room up to the walls, and only it.
+  EXPECT_EQ(seg.label_at(g, g.to_cell(1.2, 1.2)), left);
+  EXPECT_EQ(seg.label_at(g, g.to_cell(4.85, 4.85)), left);
+  EXPECT_EQ(seg.label_at(g, g.to_cell(9.85, 1.2)), right);
+  EXPECT_EQ(seg.label_at(g, g.to_cell(0.5, 0.5)), -1);  // unknown
+  const RoomRegion& l = seg.rooms[static_cast<size_t>(left)];
+  EXPECT_NEAR(l.area_m2, 16.0, 1.5);
+  EXPECT_NEAR(l.centroid.x, 3.0, 0.2);
+  EXPECT_NEAR(l.centroid.y, 3.0, 0.2);
+  EXPECT_LE(l.max_x, g.to_cell(5.1, 0).x);  // does not spill through the door
+}
+
+TEST(RoomSegmentation, AWideOpeningJoinsRooms) {
+  GridMap g = make_grid(12, 8);
+  closed_room(g, 1, 1, 5, 5);
+  closed_room(g, 5, 1, 10, 5);
+  door_v(g, 5, 1.5, 4.5);  // 3 m: wider than door_width
+  EXPECT_EQ(segment_rooms(g, RoomSegConfig{}).rooms.size(), 1u);
+}
+
+TEST(RoomSegmentation, SmallBlobsAreNotRooms) {
+  GridMap g = make_grid(12, 8);
+  closed_room(g, 1, 1, 2.6, 2.6);  // 1.6 x 1.6 m < 3 m^2
+  EXPECT_TRUE(segment_rooms(g, RoomSegConfig{}).rooms.empty());
+}
+
+TEST(RoomSegmentation, HouseHasFiveRooms) {
+  const GridMap g = testing::house_truth();
+  EXPECT_EQ(segment_rooms(g, RoomSegConfig{}).rooms.size(), 5u);
+}
+
+TEST(RoomSegmentation, DescriptionsAttachToTheirRoom) {
+  GridMap g = make_grid(12, 8);
+  closed_room(g, 1, 1, 5, 5);
+  closed_room(g, 5, 1, 10, 5);
+  door_v(g, 5, 2.5, 3.5);
+  RoomSegmentation seg = segment_rooms(g, RoomSegConfig{});
+  ASSERT_EQ(seg.rooms.size(), 2u);
+  attach_descriptions(g, seg,
+                      {{{2.0, 2.0}, "kitchen with a fridge"}, {{3.0, 3.0}, "kitchen, centre"}, {{8, 3}, "a bedroom"}});
+  EXPECT_EQ(seg.rooms[static_cast<size_t>(seg.label_at(g, g.to_cell(3, 3)))].description, "kitchen, centre");
+  EXPECT_EQ(seg.rooms[static_cast<size_t>(seg.label_at(g, g.to_cell(8, 3)))].description, "a bedroom");
+  RoomSegmentation seg2 = segment_rooms(g, RoomSegConfig{});
+  attach_descriptions(g, seg2, {{{11.0, 3.0}, "outside, east"}});
+  EXPECT_EQ(seg2.rooms[static_cast<size_t>(seg2.label_at(g, g.to_cell(8, 3)))].description, "outside, east");
+}
+
+}  // namespace
+}  // namespace dvlc::onboard
