@@ -1,1 +1,1 @@
-dvlc_library(NAME dvlc_drivers_canopen PUBLIC_DEPS dvlc_drivers_can)
+dvlc_library(NAME dvlc_drivers_canopen PUBLIC_DEPS dvlc_drivers_can PRIVATE_DEPS yaml-cpp)

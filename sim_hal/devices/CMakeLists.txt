@@ -1,1 +1,1 @@
-dvlc_library(NAME dvlc_sim_devices PUBLIC_DEPS dvlc_sim_world dvlc_drivers_canopen)
+dvlc_library(NAME dvlc_sim_devices PUBLIC_DEPS dvlc_hal dvlc_drivers_canopen)
