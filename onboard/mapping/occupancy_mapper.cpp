@@ -20,6 +20,12 @@
 
 namespace dvlc::onboard {
 
+namespace {
+constexpr int kMaxLevels = 62;               // band voxels per column (bits of a mask)
+constexpr uint64_t kEndBelow = uint64_t{1} << 62;  // endpoint marks outside the band
+constexpr uint64_t kEndAbove = uint64_t{1} << 63;
+}  // namespace
+
 struct OccupancyMapper::Impl {
   Impl(const GridSpec& g, const MapperConfig& c) : cfg(c), tree(g.resolution), grid(g) {
     const size_t n = static_cast<size_t>(g.width) * g.height;
@@ -30,6 +36,7 @@ struct OccupancyMapper::Impl {
     sat.assign(n, 0);
     scan_occ.assign(n, 0);
     scan_free.assign(n, 0);
+    scan_end.assign(n, 0);
     touched_flag.assign(n, 0);
     changed_flag.assign(n, 0);
     // key -> cell offsets: the centre of key k lies in cell k - off.
@@ -39,7 +46,7 @@ struct OccupancyMapper::Impl {
     ky_off = -static_cast<int>(std::floor(0.5 - half - g.origin_y / r + 1e-9));
     zk0 = tree.coordToKey(c.min_z);
     const int zk1 = tree.coordToKey(std::max(c.max_z, c.min_z));
-    nz = std::clamp(zk1 - zk0 + 1, 1, 64);
+    nz = std::clamp(zk1 - zk0 + 1, 1, kMaxLevels);
     z_lo = tree.keyToCoord(zk0) - r / 2;
     z_hi = tree.keyToCoord(static_cast<octomap::key_type>(zk0 + nz - 1)) + r / 2;
     min_log = tree.getClampingThresMinLog();
@@ -52,6 +59,7 @@ struct OccupancyMapper::Impl {
   std::vector<Cell> own, team;  // the two layers
   std::vector<uint64_t> known, occ, sat;
   std::vector<uint64_t> scan_occ, scan_free;
+  std::vector<uint64_t> scan_end;  // endpoint voxels already cast this scan
   std::vector<uint32_t> touched;
   std::vector<uint8_t> touched_flag;
   std::vector<uint32_t> changed;
@@ -98,6 +106,24 @@ struct OccupancyMapper::Impl {
     }
     (occupied ? scan_occ : scan_free)[i] |= uint64_t{1} << lvl;
     return true;
+  }
+
+  // One ray per endpoint voxel and scan (OctoMap's "discretize"): nearby
+  // points of a dense scan share their voxel and almost all of their ray.
+  // True when this endpoint's voxel was already cast in this scan.
+  bool seen_end(const octomap::OcTreeKey& k) {
+    const int cx = static_cast<int>(k[0]) - kx_off, cy = static_cast<int>(k[1]) - ky_off;
+    if (cx < 0 || cy < 0 || cx >= grid.width() || cy >= grid.height()) return false;
+    const int lvl = static_cast<int>(k[2]) - zk0;
+    const uint64_t bit = lvl < 0 ? kEndBelow : (lvl >= nz ? kEndAbove : uint64_t{1} << lvl);
+    const size_t i = static_cast<size_t>(cy) * grid.width() + cx;
+    if (scan_end[i] & bit) return true;
+    scan_end[i] |= bit;
+    if (!touched_flag[i]) {
+      touched_flag[i] = 1;
+      touched.push_back(static_cast<uint32_t>(i));
+    }
+    return false;
   }
 
   octomap::OcTreeKey key_of(size_t i, int lvl) const {
@@ -149,13 +175,13 @@ void OccupancyMapper::insert_scan(const hal::LidarScan& scan, const hal::Pose& p
     const double wy = pose.y + f * (s * q.x + c * q.y);
     const double wz = pose.z + f * q.z;
     const octomap::point3d end(static_cast<float>(wx), static_cast<float>(wy), static_cast<float>(wz));
+    octomap::OcTreeKey ek;
+    if (!m.tree.coordToKeyChecked(end, ek)) continue;
+    if (m.seen_end(ek)) continue;
 
-    if (hit) {
-      octomap::OcTreeKey ek;
-      if (m.tree.coordToKeyChecked(end, ek) && !m.mark(ek, true)) {
-        m.tree.updateNode(ek, true, true);  // outside the band: the 3D map only
-        ++m.stats.voxel_updates;
-      }
+    if (hit && !m.mark(ek, true) && m.cfg.map_outside_band) {
+      m.tree.updateNode(ek, true, true);  // outside the band: the 3D map only
+      ++m.stats.voxel_updates;
     }
     // Free space: the part of the ray inside the band.
     const double dz = wz - pose.z;
@@ -173,10 +199,7 @@ void OccupancyMapper::insert_scan(const hal::LidarScan& scan, const hal::Pose& p
     const octomap::point3d b = origin + d * static_cast<float>(t1);
     if (!m.tree.computeRayKeys(a, b, m.ray)) continue;
     for (const auto& k : m.ray) m.mark(k, false);
-    if (!hit && t1 >= 1.0) {  // a cut ray is free up to its end
-      octomap::OcTreeKey ek;
-      if (m.tree.coordToKeyChecked(end, ek)) m.mark(ek, false);
-    }
+    if (!hit && t1 >= 1.0) m.mark(ek, false);  // a cut ray is free up to its end
   }
 
   // Occupied wins over free within one scan (as in OctoMap's insertPointCloud).
@@ -192,7 +215,7 @@ void OccupancyMapper::insert_scan(const hal::LidarScan& scan, const hal::Pose& p
       m.apply_voxel(i, std::countr_zero(ob), true);
       ob &= ob - 1;
     }
-    m.scan_occ[i] = m.scan_free[i] = 0;
+    m.scan_occ[i] = m.scan_free[i] = m.scan_end[i] = 0;
     m.touched_flag[i] = 0;
     m.project(i);
   }
@@ -252,7 +275,7 @@ void OccupancyMapper::clear_disc(hal::Vec2 centre, double radius) {
 size_t OccupancyMapper::memory_bytes() const {
   const Impl& m = *impl_;
   const size_t n = m.own.size();
-  return m.tree.memoryUsage() + n * (3 * sizeof(Cell) + 5 * sizeof(uint64_t) + 2) +
+  return m.tree.memoryUsage() + n * (3 * sizeof(Cell) + 6 * sizeof(uint64_t) + 2) +
          (m.touched.capacity() + m.changed.capacity()) * sizeof(uint32_t);
 }
 

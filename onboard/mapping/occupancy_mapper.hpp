@@ -16,10 +16,14 @@ struct MapperConfig {
   double max_range = 12.0;  // rays longer than this are cut (free up to it)
   double min_z = 0.15;      // obstacle band for the 2D projection (m)
   double max_z = 2.0;
-  // Every point_stride-th point of a scan is inserted (1 = all). The band
-  // between min_z and max_z is ray cast in full; outside it only the
-  // endpoints are stored, which is all the 2D projection needs.
+  // Every point_stride-th point of a scan is inserted (1 = all), one ray per
+  // endpoint voxel. Only the band between min_z and max_z is ray cast (free
+  // space above and below it is not stored): all the 2D projection needs.
   int point_stride = 2;
+  // Also store occupied endpoints above and below the band (floor, ceiling)
+  // in the octree. Off by default: nothing onboard reads them and they cost
+  // an octree descent each per scan.
+  bool map_outside_band = false;
 };
 
 struct MapperStats {

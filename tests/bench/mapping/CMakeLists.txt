@@ -1,0 +1,1 @@
+dvlc_bench(NAME bench_mapping SOURCES bench_mapping.cpp DEPS dvlc_onboard_mapping dvlc_onboard_exploration)
