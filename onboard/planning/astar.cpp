@@ -4,7 +4,6 @@
 #include <cmath>
 #include <queue>
 
-#include "onboard/planning/distance_field.hpp"
 
 namespace dvlc::onboard {
 namespace {
@@ -34,18 +33,30 @@ double octile(int dx, int dy) {
 }  // namespace
 
 void inflate_grid(const GridMap& map, double radius, bool unknown_is_free, std::vector<uint8_t>& out) {
-  DistanceField df;
-  df.build(map, false);
-  out.assign(static_cast<size_t>(map.width()) * map.height(), kFree);
-  for (int y = 0; y < map.height(); ++y)
-    for (int x = 0; x < map.width(); ++x) {
-      const CellIndex c{x, y};
-      const size_t i = map.index(c);
-      const Cell cell = map.cells()[i];
-      if (cell == Cell::Occupied || df.at_cell(c) <= radius)
-        out[i] = kBlocked;
-      else if (cell == Cell::Unknown)
-        out[i] = unknown_is_free ? kUnknown : kBlocked;
+  const int w = map.width(), h = map.height();
+  const auto& cells = map.cells();
+  out.resize(static_cast<size_t>(w) * h);
+  for (size_t i = 0; i < cells.size(); ++i)
+    out[i] = cells[i] == Cell::Occupied                         ? kBlocked
+             : (cells[i] == Cell::Unknown && !unknown_is_free) ? kBlocked
+             : cells[i] == Cell::Unknown                        ? kUnknown
+                                                                : kFree;
+  // Stamp the disc of cell offsets within the radius around every occupied
+  // cell (centre to centre).
+  const int r = static_cast<int>(std::floor(radius / map.resolution() + 1e-9));
+  const double r2 = (radius / map.resolution()) * (radius / map.resolution()) + 1e-9;
+  std::vector<std::pair<int, int>> disc;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx)
+      if ((dx || dy) && double(dx) * dx + double(dy) * dy <= r2) disc.emplace_back(dx, dy);
+  if (disc.empty()) return;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (cells[static_cast<size_t>(y) * w + x] != Cell::Occupied) continue;
+      for (const auto& [dx, dy] : disc) {
+        const int nx = x + dx, ny = y + dy;
+        if (nx >= 0 && ny >= 0 && nx < w && ny < h) out[static_cast<size_t>(ny) * w + nx] = kBlocked;
+      }
     }
 }
 
@@ -86,9 +97,12 @@ std::optional<GridPath> Astar::plan(const GridMap& map, hal::Vec2 from, hal::Vec
 
   const int w = map.width(), h = map.height();
   const size_t n = static_cast<size_t>(w) * h;
-  std::vector<double> g(n, 1e300);
-  std::vector<int32_t> parent(n, -1);
-  std::vector<uint8_t> closed(n, 0);
+  g_.assign(n, 1e300);
+  parent_.assign(n, -1);
+  closed_.assign(n, 0);
+  auto& g = g_;
+  auto& parent = parent_;
+  auto& closed = closed_;
   const double res = map.resolution();
   const auto heur = [&](int x, int y) { return res * octile(goal->x - x, goal->y - y); };
 

@@ -35,6 +35,9 @@ class Astar {
   AstarConfig cfg_;
   size_t expansions_ = 0;
   std::vector<uint8_t> inflated_;  // reused between calls
+  std::vector<double> g_;          // search scratch, reused
+  std::vector<int32_t> parent_;
+  std::vector<uint8_t> closed_;
 };
 
 // Cell classes of an inflated grid (row-major, like GridMap::cells()).

@@ -147,6 +147,7 @@ BsplineOptimizerResult optimize_bspline(const std::vector<hal::Vec2>& ctrl, int 
   ceres::Solver::Options opt;
   opt.linear_solver_type = ceres::DENSE_QR;
   opt.max_num_iterations = cfg.max_iterations;
+  opt.function_tolerance = cfg.function_tolerance;
   opt.num_threads = 1;
   opt.logging_type = ceres::SILENT;
   opt.minimizer_progress_to_stdout = false;

@@ -27,7 +27,8 @@ struct BsplineOptimizerConfig {
   double w_end = 2.0;
   double w_guide = 0.5;  // pull of each free point towards its initial position
   int samples_per_segment = 3;
-  int max_iterations = 40;
+  int max_iterations = 30;
+  double function_tolerance = 1e-4;  // relative cost change that ends the solve
 };
 
 struct BsplineOptimizerResult {

@@ -1,0 +1,1 @@
+dvlc_bench(NAME bench_planning SOURCES bench_planning.cpp DEPS dvlc_onboard_planning)
