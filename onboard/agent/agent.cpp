@@ -1,0 +1,296 @@
+#include "onboard/agent/agent.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "onboard/agent/assist_job.hpp"
+
+namespace dvlc::onboard {
+
+const char* to_string(Phase p) {
+  switch (p) {
+    case Phase::WaitMission: return "wait_mission";
+    case Phase::Allocating: return "allocating";
+    case Phase::Running: return "running";
+    case Phase::Done: return "done";
+  }
+  return "?";
+}
+
+const char* to_string(Mode m) {
+  switch (m) {
+    case Mode::Explore: return "explore";
+    case Mode::Execute: return "execute";
+    case Mode::Request: return "request";
+    case Mode::Assist: return "assist";
+    case Mode::Idle: return "idle";
+  }
+  return "?";
+}
+
+Agent::Agent(AgentConfig cfg, hal::RobotHal hal, Reasoner& reasoner, TeamLink& link, AgentEventSink events)
+    : cfg_(std::move(cfg)),
+      hal_(std::move(hal)),
+      reasoner_(reasoner),
+      link_(link),
+      events_(std::move(events)),
+      mapper_(std::make_unique<OccupancyMapper>(cfg_.grid, cfg_.mapper)),
+      motion_(cfg_, hal_),
+      history_(static_cast<size_t>(cfg_.max_history)) {
+  for (const auto& r : cfg_.team)
+    if (r.id != cfg_.self.id) team_[r.id] = Teammate{};
+}
+
+Agent::~Agent() = default;
+
+double Agent::now_s() const { return hal::to_seconds(hal_.clock->now()); }
+
+void Agent::emit(AgentEventKind k, const std::string& detail, hal::Vec2 p, bool room) {
+  if (events_) events_(AgentEvent{k, cfg_.self.id, hal_.clock->now(), detail, p, room});
+}
+
+void Agent::set_mode(Mode m) {
+  if (m == mode_) return;
+  mode_ = m;
+  emit(AgentEventKind::Mode, to_string(m), {pose_.x, pose_.y});
+}
+
+void Agent::count_step(const std::string& what) {
+  ++steps_;
+  emit(AgentEventKind::Decision, what, {pose_.x, pose_.y});
+}
+
+void Agent::start_mission(const std::string& instruction) {
+  if (phase_ != Phase::WaitMission) return;
+  mission_ = instruction;
+  phase_ = Phase::Allocating;
+  allocation_started_s_ = now_s();
+  if (cfg_.self.id == cfg_.leader) link_.publish(MissionMsg{instruction, cfg_.leader});
+}
+
+void Agent::halt() {
+  motion_.stop();
+  if (hal_.arm) hal_.arm->stop();
+}
+
+AgentStatus Agent::status() const {
+  AgentStatus s;
+  s.id = cfg_.self.id;
+  s.phase = phase_;
+  s.mode = mode_;
+  s.steps = steps_;
+  if (goal_) s.target = goal_->position;
+  s.pose = pose_;
+  s.history = history_.size();
+  s.reasoner_calls = reasoner_.stats().calls;
+  s.reasoning_time_s = reasoner_.stats().latency_total_s;
+  const double t = now_s();
+  for (const auto& [id, m] : team_) s.teammate_age_s[id] = m.heard_s < 0 ? -1 : t - m.heard_s;
+  return s;
+}
+
+void Agent::tick() {
+  if (auto p = hal_.pose->latest()) {
+    pose_ = p->pose;
+    have_pose_ = true;
+  }
+  if (!have_pose_) return;
+  ingest_sensors();
+  receive_messages();
+  poll_reasoner();
+  if (phase_ == Phase::Done) {
+    halt();
+    return;
+  }
+  motion_.update(mapper_->grid(), pose_, now_s());
+  if (phase_ == Phase::Allocating) allocation_tick();
+  if (phase_ != Phase::Running) return;
+  broadcast_periodic();
+  perception_tick();
+  rooms_tick();
+  assist_tick();
+  requests_tick();
+  explore_tick();
+  termination_tick();
+}
+
+void Agent::ingest_sensors() {
+  auto scan = hal_.lidar ? hal_.lidar->poll() : std::nullopt;
+  if (!scan) return;
+  last_scan_ = *scan;
+  const double t = now_s();
+  if (t - last_scan_insert_s_ < cfg_.lidar_min_period_s) return;
+  last_scan_insert_s_ = t;
+  hal::Pose sensor = pose_;
+  sensor.z += hal_.lidar->mount_height();
+  mapper_->insert_scan(*scan, sensor);
+}
+
+void Agent::receive_messages() {
+  while (auto e = link_.receive()) handle(*e);
+}
+
+void Agent::handle(const Envelope& e) {
+  if (e.sender == cfg_.self.id) return;
+  auto it = team_.find(e.sender);
+  if (it == team_.end()) return;  // not in our team: ignored
+  Teammate& mate = it->second;
+  mate.heard_s = now_s();
+  mate.lost = false;
+  std::visit(
+      [&](const auto& m) {
+        using T = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<T, MissionMsg>) {
+          if (phase_ == Phase::WaitMission) start_mission(m.instruction);
+        } else if constexpr (std::is_same_v<T, AllocationProposal> || std::is_same_v<T, AllocationReview> ||
+                             std::is_same_v<T, AllocationAccepted>) {
+          if (phase_ == Phase::WaitMission && std::is_same_v<T, AllocationProposal>) return;
+          if constexpr (std::is_same_v<T, AllocationProposal>) {
+            if (phase_ != Phase::Allocating) return;
+            allocation_chat_.push_back("leader " + std::to_string(e.sender) + ": " + m.task_assign);
+            allocation_round_ = m.round;
+            task_assign_ = m.task_assign;
+            AllocationRequest req{cfg_.self.id, mission_, cfg_.team, allocation_chat_};
+            submit(make_follower_request(req, is_manipulator(cfg_.self)), Pending{PromptType::FollowerReview, "review"});
+          } else if constexpr (std::is_same_v<T, AllocationReview>) {
+            if (cfg_.self.id != cfg_.leader || m.round != allocation_round_) return;
+            reviews_[e.sender] = m.task_done;
+            if (!m.task_done && !m.feedback.empty())
+              allocation_chat_.push_back("robot " + std::to_string(e.sender) + ": " + m.feedback);
+          } else {
+            task_assign_ = m.task_assign;
+            if (phase_ == Phase::Allocating || phase_ == Phase::WaitMission) {
+              phase_ = Phase::Running;
+              set_mode(Mode::Explore);
+            }
+          }
+        } else if constexpr (std::is_same_v<T, RobotStateMsg>) {
+          mate.pose = m.pose;
+          mate.mode = m.mode;
+        } else if constexpr (std::is_same_v<T, MapDeltaMsg>) {
+          mapper_->fuse(m);
+        } else if constexpr (std::is_same_v<T, CandidatesMsg>) {
+          mate.candidates.clear();
+          for (const auto& c : m.candidates) {
+            Candidate k;
+            k.position = k.raw = c.position;
+            k.semantic = c.semantic;
+            k.label = c.label;
+            k.source_robot = e.sender;
+            mate.candidates.push_back(k);
+          }
+        } else if constexpr (std::is_same_v<T, GoalMsg>) {
+          mate.goal = m.active ? std::optional<hal::Vec2>(m.goal) : std::nullopt;
+        } else if constexpr (std::is_same_v<T, SceneMsg>) {
+          scenes_.push_back({m.position, m.description});
+          if (scenes_.size() > 200) scenes_.erase(scenes_.begin());
+        } else if constexpr (std::is_same_v<T, DiscoveryMsg>) {
+          if (m.target.empty()) {
+            history_.add(e.sender, m.statement);
+          } else {
+            history_.add_found({m.target, m.is_room, m.position, e.sender}, cfg_.same_target_distance, m.statement);
+          }
+        } else if constexpr (std::is_same_v<T, AssistRequestMsg>) {
+          on_assist_request(e.sender, m);
+        } else if constexpr (std::is_same_v<T, AssistAcceptMsg>) {
+          for (auto& d : doors_)
+            if (d.request_id == m.request_id && d.requester == m.requester) {
+              d.state = DoorState::Assigned;
+              d.helper = e.sender;
+            }
+          // Another robot took a job we also started: the lower id keeps it.
+          if (job_ && job_->request_id == m.request_id && job_->requester == m.requester &&
+              e.sender < cfg_.self.id)
+            finish_job(false);
+        } else if constexpr (std::is_same_v<T, AssistDoneMsg>) {
+          for (auto& d : doors_)
+            if (d.request_id == m.request_id && d.requester == m.requester) {
+              d.state = m.success ? DoorState::Opened : DoorState::Seen;
+              d.helper = -1;
+              if (m.success) mapper_->clear_disc(d.position, 0.5);
+            }
+        } else if constexpr (std::is_same_v<T, TerminationMsg>) {
+          history_.add(e.sender, "mission over: " + m.reason);
+          phase_ = Phase::Done;
+          set_mode(Mode::Idle);
+          halt();
+        }
+      },
+      e.body);
+}
+
+void Agent::broadcast_periodic() {
+  const double t = now_s();
+  if (t - last_state_s_ < cfg_.state_period_s) return;
+  last_state_s_ = t;
+  RobotStateMsg s;
+  s.pose = pose_;
+  s.mode = no_candidates_ && mode_ == Mode::Explore && !goal_ ? "idle" : to_string(mode_);
+  s.has_goal = goal_.has_value();
+  if (goal_) s.goal = goal_->position;
+  s.steps = steps_;
+  link_.publish(s);
+  auto delta = mapper_->take_delta();
+  if (delta.cell_count > 0) link_.publish(delta);
+  for (auto& [id, m] : team_)
+    if (m.heard_s >= 0 && t - m.heard_s > cfg_.teammate_silence_s && !m.lost) {
+      m.lost = true;
+      m.goal.reset();
+      history_.add(cfg_.self.id, "lost contact with robot " + std::to_string(id));
+    }
+}
+
+Ticket Agent::submit(ReasonerRequest req, Pending p) {
+  req.robot_id = cfg_.self.id;
+  if (cfg_.ablations.text_only) req.images.clear();
+  const Ticket t = reasoner_.submit(std::move(req));
+  pending_[t] = std::move(p);
+  return t;
+}
+
+bool Agent::in_flight(const std::string& purpose) const {
+  for (const auto& [t, p] : pending_)
+    if (p.purpose == purpose) return true;
+  return false;
+}
+
+void Agent::poll_reasoner() {
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    auto r = reasoner_.poll(it->first);
+    if (!r) {
+      ++it;
+      continue;
+    }
+    Pending p = std::move(it->second);
+    it = pending_.erase(it);
+    if (!r->ok) {
+      emit(AgentEventKind::Fallback, std::string(prompt_type_name(p.type)) + ": " + r->error);
+      if (p.purpose == "explore") wait_until_s_ = now_s() + 1.0;
+      continue;
+    }
+    on_reply(p, *r);
+  }
+}
+
+void Agent::on_reply(const Pending& p, const ReasonerReply& r) {
+  if (p.purpose == "propose" || p.purpose == "review") return on_allocation_reply(p, r.reply);
+  if (p.purpose == "verify") return on_verification(p, r.reply);
+  if (p.purpose == "ground") return on_grounding(p, r.reply);
+  if (p.purpose == "door") return on_blocked_door(p, r.reply);
+  if (p.purpose == "summary") return on_summary(p, r.reply);
+  if (p.purpose == "rooms") return on_room_classification(r.reply);
+  if (p.purpose == "place") return on_place_selection(r.reply);
+  if (p.purpose == "terminate") return on_termination(r.reply);
+  if (p.purpose == "explore") return on_exploration(r.reply);
+  if (p.purpose == "handle") return on_handle_grounding(p, r.reply);
+  if (p.purpose == "door_check") return on_door_check(p, r.reply);
+}
+
+void Agent::record_discovery(const std::string& target, bool is_room, hal::Vec2 p) {
+  const std::string st = found_statement(target, is_room, p);
+  if (!history_.add_found({target, is_room, p, cfg_.self.id}, cfg_.same_target_distance, st)) return;
+  link_.publish(DiscoveryMsg{st, target, is_room, p});
+  emit(AgentEventKind::Discovery, target, p, is_room);
+}
+
+}  // namespace dvlc::onboard

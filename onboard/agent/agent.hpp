@@ -1,0 +1,200 @@
+#pragma once
+// The D-VLC agent of one robot (paper, Algorithm 1): perception -> memory ->
+// reasoning -> action, single-threaded and event-driven on the injected
+// clock. tick() is called at the control rate by whoever runs it (the
+// in-process runner or the daemon); it never blocks: reasoner calls are
+// asynchronous and the robot keeps moving while they are answered.
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hal/robot_hal.hpp"
+#include "onboard/agent/agent_config.hpp"
+#include "onboard/agent/agent_events.hpp"
+#include "onboard/agent/motion_controller.hpp"
+#include "onboard/agent/task_history.hpp"
+#include "onboard/exploration/candidate.hpp"
+#include "onboard/mapping/occupancy_mapper.hpp"
+#include "onboard/reasoning/reasoner.hpp"
+#include "onboard/team/team_link.hpp"
+
+namespace dvlc::onboard {
+
+enum class Phase { WaitMission, Allocating, Running, Done };
+enum class Mode { Explore, Execute, Request, Assist, Idle };
+const char* to_string(Phase p);
+const char* to_string(Mode m);
+
+struct AgentStatus {
+  int id = 0;
+  Phase phase = Phase::WaitMission;
+  Mode mode = Mode::Idle;
+  int steps = 0;
+  std::optional<hal::Vec2> target;
+  hal::Pose pose;
+  size_t history = 0;
+  uint64_t reasoner_calls = 0;
+  double reasoning_time_s = 0;
+  std::map<int, double> teammate_age_s;  // time since last message, by teammate
+};
+
+struct CycleTimes {  // decision-cycle compute (for the benchmark and the report)
+  std::vector<double> samples_ms;
+};
+
+class Agent {
+ public:
+  Agent(AgentConfig cfg, hal::RobotHal hal, Reasoner& reasoner, TeamLink& link, AgentEventSink events = {});
+  ~Agent();
+  Agent(const Agent&) = delete;
+  Agent& operator=(const Agent&) = delete;
+
+  void start_mission(const std::string& instruction);
+  void tick();
+  // Stops every motion (fault, shutdown, end of mission).
+  void halt();
+
+  bool done() const { return phase_ == Phase::Done; }
+  int steps() const { return steps_; }
+  AgentStatus status() const;
+  const GridMap& map() const { return mapper_->grid(); }
+  const TaskHistory& history() const { return history_; }
+  const AgentConfig& config() const { return cfg_; }
+  const CycleTimes& cycle_times() const { return cycle_times_; }
+  // Called with each mini-map the exploration decision saw.
+  void set_minimap_sink(std::function<void(const hal::Image&, int step)> s) { minimap_sink_ = std::move(s); }
+  // The current mini-map, rendered on demand (for status and pictures).
+  hal::Image render_minimap() const;
+
+ private:
+  struct Teammate {
+    hal::Pose pose;
+    std::string mode;
+    std::optional<hal::Vec2> goal;
+    std::vector<Candidate> candidates;
+    double heard_s = -1;
+    bool lost = false;
+  };
+  struct Snapshot {
+    hal::Pose pose;
+    hal::LidarScan scan;
+    std::vector<hal::Image> images;
+    std::vector<hal::CameraInfo> cameras;
+  };
+  enum class DoorState { Seen, Requested, Assigned, Opened };
+  struct DoorRecord {
+    hal::Vec2 position;
+    hal::Vec2 approach;  // where a manipulator stands to open it
+    DoorState state = DoorState::Seen;
+    uint32_t request_id = 0;
+    int requester = -1;
+    int helper = -1;
+    double requested_s = -1;
+    int attempts = 0;
+  };
+  struct AssistJob;
+  struct Pending {
+    PromptType type = PromptType::Termination;
+    std::string purpose = {};
+    int camera = -1;
+    std::shared_ptr<Snapshot> snap = {};
+    std::string object = {};
+  };
+
+  // agent.cpp
+  double now_s() const;
+  void set_mode(Mode m);
+  void count_step(const std::string& what);
+  void emit(AgentEventKind k, const std::string& detail, hal::Vec2 p = {}, bool room = false);
+  void ingest_sensors();
+  void receive_messages();
+  void handle(const Envelope& e);
+  void broadcast_periodic();
+  void poll_reasoner();
+  void on_reply(const Pending& p, const ReasonerReply& r);
+  Ticket submit(ReasonerRequest req, Pending p);
+  bool in_flight(const std::string& purpose) const;
+  void record_discovery(const std::string& target, bool is_room, hal::Vec2 p);
+  // agent_allocation.cpp
+  void allocation_tick();
+  void on_allocation_reply(const Pending& p, const Json& reply);
+  // agent_perception.cpp
+  void perception_tick();
+  void on_verification(const Pending& p, const Json& reply);
+  void on_grounding(const Pending& p, const Json& reply);
+  void on_blocked_door(const Pending& p, const Json& reply);
+  void on_summary(const Pending& p, const Json& reply);
+  void rooms_tick();
+  void on_room_classification(const Json& reply);
+  void on_place_selection(const Json& reply);
+  void termination_tick();
+  void on_termination(const Json& reply);
+  DoorRecord* find_door(hal::Vec2 p);
+  void handle_door_sighting(hal::Vec2 door, const hal::Pose& seen_from);
+  // agent_explore.cpp
+  void explore_tick();
+  std::vector<Candidate> current_candidates();
+  void choose_target(std::vector<Candidate> cands);
+  void on_exploration(const Json& reply);
+  bool conflicts(hal::Vec2 p) const;
+  void go_explore(const Candidate& c);
+  // agent_assist.cpp
+  void assist_tick();
+  void on_assist_request(int from, const AssistRequestMsg& m);
+  void start_job(const DoorRecord& door, uint32_t request_id, int requester);
+  void finish_job(bool success);
+  void on_handle_grounding(const Pending& p, const Json& reply);
+  void on_door_check(const Pending& p, const Json& reply);
+  void requests_tick();
+
+  AgentConfig cfg_;
+  hal::RobotHal hal_;
+  Reasoner& reasoner_;
+  TeamLink& link_;
+  AgentEventSink events_;
+  std::function<void(const hal::Image&, int)> minimap_sink_;
+
+  std::unique_ptr<OccupancyMapper> mapper_;
+  MotionController motion_;
+  TaskHistory history_;
+  RoomSegmentation rooms_;
+  std::map<int, std::string> room_types_;
+  std::vector<PlacedDescription> scenes_;
+  std::vector<std::string> seen_objects_;  // labels in own recent summaries
+
+  Phase phase_ = Phase::WaitMission;
+  Mode mode_ = Mode::Idle;
+  std::string mission_;
+  std::string task_assign_;
+  std::vector<std::string> allocation_chat_;
+  int allocation_round_ = 0;
+  std::map<int, bool> reviews_;
+  double allocation_started_s_ = -1;
+
+  hal::Pose pose_;
+  bool have_pose_ = false;
+  hal::LidarScan last_scan_;
+  double last_scan_insert_s_ = -1e9;
+  std::map<int, Teammate> team_;
+  std::vector<DoorRecord> doors_;
+  std::unique_ptr<AssistJob> job_;
+  std::vector<std::pair<hal::Vec2, double>> blacklist_;  // position, until (s)
+
+  std::map<Ticket, Pending> pending_;
+  std::optional<Candidate> goal_;
+  std::vector<Candidate> offered_;
+  double goal_started_s_ = -1;
+  double last_perception_s_ = -1e9, last_rooms_s_ = -1e9, last_state_s_ = -1e9, last_summary_s_ = -1e9;
+  double last_termination_s_ = -1e9, last_candidates_sent_s_ = -1e9, wait_until_s_ = -1;
+  size_t found_at_last_termination_ = 0;
+  bool no_candidates_ = false;
+  int steps_ = 0;
+  uint32_t next_request_id_ = 1;
+  int camera_cursor_ = 0;
+  CycleTimes cycle_times_;
+};
+
+}  // namespace dvlc::onboard

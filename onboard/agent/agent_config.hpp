@@ -1,0 +1,66 @@
+#pragma once
+// Everything an Agent is configured with: who it is, its team, and the
+// thresholds of every module (filled from the robot's YAML by the daemon, or
+// by the in-process runner).
+#include <string>
+#include <vector>
+
+#include "onboard/exploration/geometric_candidates.hpp"
+#include "onboard/mapping/occupancy_mapper.hpp"
+#include "onboard/mapping/room_segmentation.hpp"
+#include "onboard/perception/grounding.hpp"
+#include "onboard/planning/astar.hpp"
+#include "onboard/planning/local_planner.hpp"
+#include "onboard/reasoning/contracts.hpp"
+
+namespace dvlc::onboard {
+
+enum class Policy { Dvlc, Greedy };
+
+// Ablation switches (dvlc bench): the allocation and assistance ignore what
+// bodies can do; decisions from text only (no images sent).
+struct Ablations {
+  bool no_capability_awareness = false;
+  bool text_only = false;
+};
+
+// The operating area: a geofence no decision can leave.
+struct Geofence {
+  double min_x = -1e9, min_y = -1e9, max_x = 1e9, max_y = 1e9;
+  bool contains(hal::Vec2 p) const { return p.x >= min_x && p.x <= max_x && p.y >= min_y && p.y <= max_y; }
+};
+
+struct AgentConfig {
+  RobotDescription self;
+  std::vector<RobotDescription> team;  // everyone, self included
+  int leader = 0;
+  Policy policy = Policy::Dvlc;
+  Ablations ablations;
+  Geofence geofence;
+
+  GridSpec grid;
+  MapperConfig mapper;
+  RoomSegConfig rooms;
+  CandidateConfig candidates;
+  AstarConfig astar;
+  LocalPlannerConfig local;
+  GroundingConfig grounding;
+
+  double perception_period_s = 1.0;    // least time between perception rounds
+  double room_update_period_s = 6.0;   // segmentation + classification
+  double state_period_s = 1.0;         // robot state broadcast
+  double summary_period_s = 8.0;       // scene summaries (room descriptions)
+  double conflict_distance = 1.6;      // goals closer than this conflict (m)
+  double same_target_distance = 1.8;   // two sightings closer than this are one target (m)
+  double goal_timeout_s = 60.0;        // give up an exploration target after this
+  double assist_timeout_s = 150.0;     // give up an assistance job after this
+  double allocation_timeout_s = 30.0;  // followers proceed without an accepted plan
+  int max_allocation_rounds = 3;
+  double teammate_silence_s = 3.0;     // a silent teammate is presumed lost
+  double lidar_min_period_s = 0.25;    // map insertion rate limit
+  int max_history = 64;                // bounded task history
+};
+
+inline bool is_manipulator(const RobotDescription& d) { return d.robot_type == "mobile_manipulator"; }
+
+}  // namespace dvlc::onboard

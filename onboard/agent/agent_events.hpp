@@ -1,0 +1,37 @@
+#pragma once
+// What an agent reports to whoever runs it (runner, daemon): the timeline of
+// a mission, for the report and for scoring. Nothing here feeds back into the
+// agent's decisions.
+#include <functional>
+#include <string>
+
+#include "hal/types.hpp"
+
+namespace dvlc::onboard {
+
+enum class AgentEventKind {
+  Mode,          // mode change (detail: new mode)
+  Decision,      // a high-level action step (detail: explore/execute/request/assist)
+  Discovery,     // a target found (detail: class or room type)
+  AssistRequest, // asked a teammate (detail: capability)
+  AssistAccept,  // accepted a teammate's request
+  AssistDone,
+  DoorOpened,    // this robot opened a door
+  Termination,   // declared the mission over (detail: reason)
+  Fallback,      // a reasoner reply was replaced or a stage failed (detail: why)
+};
+
+struct AgentEvent {
+  AgentEventKind kind = AgentEventKind::Mode;
+  int robot = 0;
+  hal::Time time{0};
+  std::string detail;
+  hal::Vec2 position;
+  bool is_room = false;
+};
+
+using AgentEventSink = std::function<void(const AgentEvent&)>;
+
+const char* to_string(AgentEventKind k);
+
+}  // namespace dvlc::onboard

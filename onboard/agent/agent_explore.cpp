@@ -1,0 +1,204 @@
+// The explore mode (paper, Algorithm 1 line 11; "VLM Motion Decision"): the
+// candidate set K ∪ Y on the mini-map, one id chosen by the reasoner (dvlc)
+// or by expected coverage (the geometric greedy baseline), the conflict check
+// against teammates' latest goals, then the motion layer.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "onboard/agent/agent.hpp"
+#include "onboard/agent/assist_job.hpp"
+#include "onboard/mapping/minimap_legend.hpp"
+#include "onboard/mapping/minimap_renderer.hpp"
+#include "onboard/reasoning/reply_validator.hpp"
+
+namespace dvlc::onboard {
+
+namespace {
+constexpr double kBlacklistS = 90.0;
+constexpr double kCoverageRadius = 4.0;
+double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+}  // namespace
+
+bool Agent::conflicts(hal::Vec2 p) const {
+  for (const auto& [id, m] : team_)
+    if (!m.lost && m.goal && dist(*m.goal, p) < cfg_.conflict_distance) return true;
+  return false;
+}
+
+std::vector<Candidate> Agent::current_candidates() {
+  const GridMap& map = mapper_->grid();
+  rooms_ = segment_rooms(map, cfg_.rooms);
+  attach_descriptions(map, rooms_, scenes_);
+  auto local = extract_geometric_candidates(map, rooms_, cfg_.candidates);
+  if (local.empty()) local = frontier_candidates(map, cfg_.candidates);
+  for (auto& c : local) c.source_robot = cfg_.self.id;
+  std::vector<Candidate> received;
+  for (const auto& [id, m] : team_)
+    if (!m.lost) received.insert(received.end(), m.candidates.begin(), m.candidates.end());
+  auto all = fuse_candidates(std::move(local), received, cfg_.candidates.tau_dist);
+  // Semantic cues: the far side of every door that has been opened.
+  for (const auto& d : doors_) {
+    if (d.state != DoorState::Opened) continue;
+    const double dx = d.position.x - d.approach.x, dy = d.position.y - d.approach.y;
+    const double n = std::max(1e-6, std::hypot(dx, dy));
+    Candidate c;
+    c.raw = d.position;
+    c.position = {d.position.x + 1.5 * dx / n, d.position.y + 1.5 * dy / n};
+    c.semantic = true;
+    c.label = "opened door";
+    all.push_back(c);
+  }
+  const double t = now_s();
+  blacklist_.erase(std::remove_if(blacklist_.begin(), blacklist_.end(), [&](const auto& b) { return b.second < t; }),
+                   blacklist_.end());
+  std::vector<Candidate> kept;
+  for (auto& c : all) {
+    if (!cfg_.geofence.contains(c.position)) continue;
+    if (map.at_world(c.position.x, c.position.y) == Cell::Occupied) continue;
+    bool black = false;
+    for (const auto& b : blacklist_) black = black || dist(b.first, c.position) < 1.0;
+    if (black) continue;
+    // Stale cues (all around already explored) are not worth a trip.
+    if (expected_coverage(map, c.position, kCoverageRadius) < 1.0) continue;
+    kept.push_back(c);
+  }
+  std::sort(kept.begin(), kept.end(), [](const Candidate& a, const Candidate& b) {
+    return a.position.x != b.position.x ? a.position.x < b.position.x : a.position.y < b.position.y;
+  });
+  if (kept.size() > static_cast<size_t>(minimap::kMaxCandidateId) + 1) kept.resize(minimap::kMaxCandidateId + 1);
+  for (size_t i = 0; i < kept.size(); ++i) kept[i].id = static_cast<int>(i);
+  return kept;
+}
+
+hal::Image Agent::render_minimap() const {
+  MinimapInput in;
+  in.map = &mapper_->grid();
+  in.rooms = &rooms_;
+  for (const auto& c : offered_) in.candidates.push_back({c.id, c.position});
+  in.self = {pose_.x, pose_.y};
+  if (goal_) in.self_target = goal_->position;
+  for (const auto& [id, m] : team_)
+    if (!m.lost && m.heard_s >= 0) in.teammates.push_back({id, {m.pose.x, m.pose.y}, m.goal});
+  return MinimapRenderer{}.render(in);
+}
+
+void Agent::explore_tick() {
+  const double t = now_s();
+  if (job_) return;
+  if (goal_) {
+    const auto st = motion_.status();
+    if (st == MotionStatus::Moving && t - goal_started_s_ < cfg_.goal_timeout_s) return;
+    if (st == MotionStatus::Failed || st == MotionStatus::Moving) {
+      blacklist_.emplace_back(goal_->position, t + kBlacklistS);
+      motion_.stop();
+    }
+    goal_.reset();
+    link_.publish(GoalMsg{false, {}});
+    if (mode_ == Mode::Execute) set_mode(Mode::Explore);
+  }
+  if (in_flight("explore") || t < wait_until_s_) return;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  auto cands = current_candidates();
+  if (t - last_candidates_sent_s_ > 3.0) {
+    last_candidates_sent_s_ = t;
+    CandidatesMsg m;
+    for (const auto& c : cands)
+      if (c.source_robot == cfg_.self.id) m.candidates.push_back({c.position, c.semantic, c.label});
+    link_.publish(m);
+  }
+  no_candidates_ = cands.empty();
+  if (cands.empty()) {
+    offered_.clear();
+    wait_until_s_ = t + 2.0;  // wait for the next map update
+    return;
+  }
+  choose_target(std::move(cands));
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (cycle_times_.samples_ms.size() < 100000) cycle_times_.samples_ms.push_back(ms);
+}
+
+void Agent::choose_target(std::vector<Candidate> cands) {
+  offered_ = std::move(cands);
+  if (cfg_.policy == Policy::Greedy) {
+    // Geometric greedy: the candidate with the highest expected coverage.
+    const Candidate* best = nullptr;
+    double best_cov = -1;
+    for (int pass = 0; pass < 2 && !best; ++pass)
+      for (const auto& c : offered_) {
+        if (pass == 0 && conflicts(c.position)) continue;
+        const double cov = expected_coverage(mapper_->grid(), c.position, kCoverageRadius);
+        if (cov > best_cov) {
+          best_cov = cov;
+          best = &c;
+        }
+      }
+    if (best) go_explore(*best);
+    return;
+  }
+  ExplorationRequest req;
+  for (const auto& c : offered_) {
+    req.candidate_ids.push_back(c.id);
+    if (conflicts(c.position)) req.teammate_ids.push_back(c.id);
+    req.candidate_rooms.emplace_back(c.id, rooms_.label_at(mapper_->grid(), mapper_->grid().to_cell(c.raw.x, c.raw.y)));
+  }
+  req.overall_task = mission_;
+  if (!task_assign_.empty()) req.pending_subtasks.push_back(task_assign_);
+  for (const auto& r : rooms_.rooms)
+    if (!r.description.empty()) req.room_descriptions.emplace_back(r.id, r.description);
+  req.minimap = render_minimap();
+  if (minimap_sink_) minimap_sink_(req.minimap, steps_ + 1);
+  submit(make_request(cfg_.self.id, req), Pending{PromptType::ExplorationSelection, "explore"});
+}
+
+void Agent::on_exploration(const Json& reply) {
+  if (job_ || goal_) return;
+  ExplorationRequest offered;
+  for (const auto& c : offered_) offered.candidate_ids.push_back(c.id);
+  auto r = parse_exploration(reply, offered);
+  if (!r.ok()) {
+    emit(AgentEventKind::Fallback, "exploration: " + r.error);
+    wait_until_s_ = now_s() + 1.0;
+    return;
+  }
+  const Candidate* chosen = nullptr;
+  for (const auto& c : offered_)
+    if (c.id == r.value->explore_area_id) chosen = &c;
+  if (!chosen) return;
+  if (conflicts(chosen->position)) {
+    // A teammate is headed there: take the nearest sufficiently separated
+    // alternative, or wait for the next map update.
+    const Candidate* alt = nullptr;
+    double best = 1e18;
+    for (const auto& c : offered_) {
+      if (conflicts(c.position)) continue;
+      const double d = dist(c.position, {pose_.x, pose_.y});
+      if (d < best) {
+        best = d;
+        alt = &c;
+      }
+    }
+    if (!alt && offered_.size() >= team_.size() + 1) {
+      wait_until_s_ = now_s() + 2.0;
+      return;
+    }
+    if (alt) chosen = alt;
+  }
+  go_explore(*chosen);
+}
+
+void Agent::go_explore(const Candidate& c) {
+  if (!motion_.go_to(mapper_->grid(), pose_, c.position, 0.5)) {
+    blacklist_.emplace_back(c.position, now_s() + kBlacklistS);
+    wait_until_s_ = now_s() + 0.5;
+    return;
+  }
+  goal_ = c;
+  goal_started_s_ = now_s();
+  link_.publish(GoalMsg{true, c.position});
+  set_mode(Mode::Explore);
+  count_step("explore");
+}
+
+}  // namespace dvlc::onboard

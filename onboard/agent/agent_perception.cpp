@@ -1,0 +1,311 @@
+// Perception and memory steps of the loop (paper, Algorithm 1, lines 1-9 and
+// 14-15): multi-view verification -> single-view grounding -> LiDAR depth ->
+// global position -> capability check -> execute or request; the blocked-door
+// check; scene summaries for room descriptions; room classification and the
+// task-relevant room choice; the termination check against the original
+// instruction and all robots' evidence.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "hal/object_vocabulary.hpp"
+#include "onboard/agent/agent.hpp"
+#include "onboard/agent/assist_job.hpp"
+#include "onboard/perception/grounding.hpp"
+#include "onboard/reasoning/reply_validator.hpp"
+
+namespace dvlc::onboard {
+
+namespace {
+double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+std::set<int> team_ids(const std::vector<RobotDescription>& team) {
+  std::set<int> s;
+  for (const auto& r : team) s.insert(r.id);
+  return s;
+}
+
+// Vocabulary words a scene statement mentions, for the room classifier's
+// object list.
+std::vector<std::string> mentioned_objects(const std::string& text) {
+  std::vector<std::string> out;
+  std::string low = text;
+  std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return std::tolower(c); });
+  for (const auto& c : hal::object_classes()) {
+    const std::string label(c.label);
+    if (low.find(label) != std::string::npos) out.emplace_back(c.name);
+  }
+  return out;
+}
+}  // namespace
+
+void Agent::perception_tick() {
+  const double t = now_s();
+  if (t - last_perception_s_ < cfg_.perception_period_s) return;
+  if (in_flight("verify") || in_flight("door") || in_flight("ground")) return;
+  auto snap = std::make_shared<Snapshot>();
+  snap->pose = pose_;
+  snap->scan = last_scan_;
+  for (auto* cam : hal_.cameras) {
+    auto img = cam->latest();
+    snap->images.push_back(img ? *img : hal::Image{});
+    snap->cameras.push_back(cam->info());
+  }
+  if (snap->images.empty()) return;
+  last_perception_s_ = t;
+
+  VerificationRequest v{cfg_.self.id, mission_, history_.entries(), snap->images};
+  submit(make_request(cfg_.self.id, v), Pending{PromptType::Verification, "verify", -1, snap});
+  // The blocked-door check, one request per camera (B, B1..B3).
+  for (size_t k = 0; k < snap->images.size(); ++k) {
+    if (snap->images[k].empty()) continue;
+    BlockedDoorRequest b{cfg_.self.id, cfg_.team, static_cast<int>(k), snap->images[k]};
+    submit(make_request(cfg_.self.id, b), Pending{PromptType::BlockedDoor, "door", static_cast<int>(k), snap});
+  }
+  if (t - last_summary_s_ >= cfg_.summary_period_s && !in_flight("summary")) {
+    last_summary_s_ = t;
+    TaskSummaryRequest s{cfg_.self.id, mission_, history_.entries(), snap->images};
+    submit(make_request(cfg_.self.id, s), Pending{PromptType::TaskSummary, "summary", -1, snap});
+  }
+}
+
+void Agent::on_verification(const Pending& p, const Json& reply) {
+  auto r = parse_verification(reply, static_cast<int>(p.snap->images.size()));
+  if (!r.ok()) {
+    emit(AgentEventKind::Fallback, "verification: " + r.error);
+    return;
+  }
+  if (!r.value->found || r.value->in_which_photo.empty()) return;
+  const int cam = r.value->in_which_photo.front();
+  GroundingRequest g{{r.value->object}, cam, p.snap->images[cam]};
+  Pending q{PromptType::Grounding, "ground", cam, p.snap, r.value->object};
+  submit(make_request(cfg_.self.id, g), q);
+}
+
+void Agent::on_grounding(const Pending& p, const Json& reply) {
+  const auto& img = p.snap->images[p.camera];
+  auto r = parse_grounding(reply, img.width, img.height);
+  if (!r.ok()) {
+    emit(AgentEventKind::Fallback, "grounding: " + r.error);
+    return;
+  }
+  const double mount = hal_.lidar ? hal_.lidar->mount_height() : 0.0;
+  auto g = ground_box(r.value->box, p.snap->cameras[p.camera], p.snap->pose, p.snap->scan, mount, mapper_->grid(),
+                      cfg_.grounding);
+  if (!g.ok || !cfg_.geofence.contains(g.position)) {
+    emit(AgentEventKind::Fallback, "bad_grounding: " + p.object);
+    return;
+  }
+  if (history_.already_found(p.object, g.position, cfg_.same_target_distance)) return;
+  const bool needs_operation = r.value->action_type == 1;
+  if (needs_operation && !cfg_.self.can("pick_up") && !cfg_.ablations.no_capability_awareness) {
+    // Capability mismatch: ask a teammate, keep the place as a semantic cue.
+    set_mode(Mode::Request);
+    AssistRequestMsg m{next_request_id_++, p.object, g.position, g.position, "pick_up", -1};
+    link_.publish(m);
+    history_.add(cfg_.self.id, "requested pick_up of " + p.object);
+    emit(AgentEventKind::AssistRequest, "pick_up", g.position);
+    count_step("request");
+    set_mode(Mode::Explore);
+  }
+  set_mode(Mode::Execute);
+  record_discovery(p.object, false, g.position);
+  count_step("execute");
+  set_mode(job_ ? Mode::Assist : Mode::Explore);
+}
+
+Agent::DoorRecord* Agent::find_door(hal::Vec2 p) {
+  for (auto& d : doors_)
+    if (dist(d.position, p) < cfg_.same_target_distance) return &d;
+  return nullptr;
+}
+
+void Agent::on_blocked_door(const Pending& p, const Json& reply) {
+  const auto& img = p.snap->images[p.camera];
+  auto r = parse_blocked_door(reply, team_ids(cfg_.team), img.width, img.height);
+  if (!r.ok()) {
+    emit(AgentEventKind::Fallback, "blocked_door: " + r.error);
+    return;
+  }
+  if (!r.value->need_operate) return;
+  const double mount = hal_.lidar ? hal_.lidar->mount_height() : 0.0;
+  auto g = ground_box(r.value->box, p.snap->cameras[p.camera], p.snap->pose, p.snap->scan, mount, mapper_->grid(),
+                      cfg_.grounding);
+  if (!g.ok || !cfg_.geofence.contains(g.position)) {
+    emit(AgentEventKind::Fallback, "bad_grounding: door");
+    return;
+  }
+  int preferred = r.value->operation_robot_id.value_or(-1);
+  if (cfg_.ablations.no_capability_awareness) preferred = -1;
+  handle_door_sighting(g.position, p.snap->pose);
+  if (auto* d = find_door(g.position); d && d->state == DoorState::Seen && d->requester == cfg_.self.id) {
+    d->helper = preferred;
+  }
+}
+
+void Agent::handle_door_sighting(hal::Vec2 door, const hal::Pose& seen_from) {
+  if (find_door(door)) return;  // known: requested, assigned or opened already
+  DoorRecord d;
+  d.position = door;
+  const double dx = seen_from.x - door.x, dy = seen_from.y - door.y;
+  const double n = std::max(1e-6, std::hypot(dx, dy));
+  d.approach = {door.x + 0.75 * dx / n, door.y + 0.75 * dy / n};
+  d.requester = cfg_.self.id;
+  const bool capable = cfg_.self.can("open_door") || cfg_.ablations.no_capability_awareness;
+  if (capable && hal_.arm && !job_) {
+    d.state = DoorState::Assigned;
+    d.helper = cfg_.self.id;
+    d.request_id = next_request_id_++;
+    doors_.push_back(d);
+    set_mode(Mode::Execute);
+    count_step("execute");
+    start_job(d, d.request_id, cfg_.self.id);
+    return;
+  }
+  // Capability mismatch: request assistance with target, place and ability.
+  d.state = DoorState::Requested;
+  d.request_id = next_request_id_++;
+  d.requested_s = now_s();
+  d.attempts = 1;
+  doors_.push_back(d);
+  set_mode(Mode::Request);
+  int preferred = -1;
+  for (const auto& r : cfg_.team)
+    if (r.id != cfg_.self.id && r.can("open_door") && !team_[r.id].lost) {
+      preferred = r.id;
+      break;
+    }
+  link_.publish(AssistRequestMsg{d.request_id, "closed door", door, d.approach, "open_door", preferred});
+  char buf[128];
+  std::snprintf(buf, sizeof(buf), "requested open_door at (%.1f, %.1f)", door.x, door.y);
+  history_.add(cfg_.self.id, buf);
+  link_.publish(DiscoveryMsg{buf, "", false, door});
+  emit(AgentEventKind::AssistRequest, "open_door", door);
+  count_step("request");
+  set_mode(Mode::Explore);
+}
+
+void Agent::on_summary(const Pending& p, const Json& reply) {
+  auto r = parse_task_summary(reply);
+  if (!r.ok()) return;
+  const hal::Vec2 at{p.snap->pose.x, p.snap->pose.y};
+  scenes_.push_back({at, r.value->statement});
+  if (scenes_.size() > 200) scenes_.erase(scenes_.begin());
+  link_.publish(SceneMsg{at, r.value->statement, mentioned_objects(r.value->statement)});
+}
+
+void Agent::rooms_tick() {
+  const double t = now_s();
+  if (t - last_rooms_s_ < cfg_.room_update_period_s || in_flight("rooms") || in_flight("place")) return;
+  last_rooms_s_ = t;
+  const auto t0 = std::chrono::steady_clock::now();
+  rooms_ = segment_rooms(mapper_->grid(), cfg_.rooms);
+  attach_descriptions(mapper_->grid(), rooms_, scenes_);
+  room_types_.clear();
+  RoomClassificationRequest req;
+  for (const auto& r : rooms_.rooms) {
+    if (r.description.empty()) continue;
+    AreaObservation a;
+    a.id = std::to_string(r.id);
+    a.width = (r.max_x - r.min_x + 1) * mapper_->grid().resolution();
+    a.height = (r.max_y - r.min_y + 1) * mapper_->grid().resolution();
+    for (const auto& o : mentioned_objects(r.description)) {
+      char buf[96];
+      std::snprintf(buf, sizeof(buf), "%s,%.1f,%.1f", o.c_str(), r.centroid.x, r.centroid.y);
+      a.objects.emplace_back(buf);
+    }
+    req.areas.push_back(a);
+  }
+  (void)t0;
+  if (req.areas.empty()) return;
+  submit(make_request(cfg_.self.id, req), Pending{PromptType::RoomClassification, "rooms"});
+}
+
+void Agent::on_room_classification(const Json& reply) {
+  RoomClassificationRequest offered;
+  for (const auto& r : rooms_.rooms) offered.areas.push_back({std::to_string(r.id), 0, 0, {}});
+  auto r = parse_room_classification(reply, offered);
+  if (!r.ok()) {
+    emit(AgentEventKind::Fallback, "room_classification: " + r.error);
+    return;
+  }
+  PlaceSelectionRequest ps;
+  ps.overall_task = mission_;
+  for (const auto& res : r.value->results) {
+    const int id = std::atoi(res.id.c_str());
+    room_types_[id] = res.area_type;
+    for (auto& room : rooms_.rooms)
+      if (room.id == id) room.area_type = res.area_type;
+    ps.explored_rooms.emplace_back(id, res.description + " (" + res.area_type + ")");
+  }
+  if (ps.explored_rooms.empty()) return;
+  submit(make_request(cfg_.self.id, ps), Pending{PromptType::PlaceSelection, "place"});
+}
+
+void Agent::on_place_selection(const Json& reply) {
+  PlaceSelectionRequest offered;
+  for (const auto& [id, type] : room_types_) offered.explored_rooms.emplace_back(id, type);
+  auto r = parse_place_selection(reply, offered);
+  if (!r.ok() || r.value->action != 1) return;
+  const int room = r.value->id;
+  const RoomRegion* region = nullptr;
+  for (const auto& rr : rooms_.rooms)
+    if (rr.id == room) region = &rr;
+  if (!region) return;
+  const std::string type = room_types_[room];
+  if (type.empty() || type == "Unknown") return;
+  const auto here = mapper_->grid().to_cell(pose_.x, pose_.y);
+  if (rooms_.label_at(mapper_->grid(), here) == room) {
+    set_mode(Mode::Execute);
+    record_discovery(type, true, {pose_.x, pose_.y});
+    set_mode(job_ ? Mode::Assist : Mode::Explore);
+    return;
+  }
+  // The relevant room is known but not entered: go into it (execute).
+  if (job_ || history_.already_found(type, region->centroid, 4.0)) return;
+  Candidate c;
+  c.position = c.raw = region->centroid;
+  c.semantic = true;
+  c.label = "room " + type;
+  c.room_id = room;
+  if (motion_.go_to(mapper_->grid(), pose_, c.position, 0.8)) {
+    goal_ = c;
+    goal_started_s_ = now_s();
+    link_.publish(GoalMsg{true, c.position});
+    set_mode(Mode::Execute);
+    count_step("execute");
+  }
+}
+
+void Agent::termination_tick() {
+  const double t = now_s();
+  if (in_flight("terminate")) return;
+  const bool news = history_.found().size() != found_at_last_termination_;
+  if (!news && t - last_termination_s_ < 15.0) return;
+  if (history_.found().empty()) return;
+  last_termination_s_ = t;
+  found_at_last_termination_ = history_.found().size();
+  bool team_idle = no_candidates_;
+  for (const auto& [id, m] : team_)
+    if (!m.lost && m.mode != "idle") team_idle = false;
+  char buf[200];
+  std::snprintf(buf, sizeof(buf), "at (%.1f, %.1f); %s", pose_.x, pose_.y,
+                team_idle ? "no candidates left; the team has explored everything it can reach"
+                          : "unexplored candidates remain");
+  TerminationRequest req{cfg_.self.id, mission_, history_.entries(), buf};
+  submit(make_request(cfg_.self.id, req), Pending{PromptType::Termination, "terminate"});
+}
+
+void Agent::on_termination(const Json& reply) {
+  auto r = parse_termination(reply);
+  if (!r.ok() || !r.value->task_over) return;
+  link_.publish(TerminationMsg{r.value->reason});
+  history_.add(cfg_.self.id, "mission over: " + r.value->reason);
+  emit(AgentEventKind::Termination, r.value->reason, {pose_.x, pose_.y});
+  phase_ = Phase::Done;
+  set_mode(Mode::Idle);
+  halt();
+}
+
+}  // namespace dvlc::onboard

@@ -1,0 +1,34 @@
+#pragma once
+// One door-opening job of a manipulator, for itself (execute) or for a
+// teammate (assist): go to the approach point, face the door, locate the
+// handle, reach it with the arm, pull, retract, check.
+#include <optional>
+#include <vector>
+
+#include "hal/arm_model.hpp"
+#include "hal/types.hpp"
+
+namespace dvlc::onboard {
+
+struct HandlePoint {
+  double x = 0, y = 0, z = 0;  // world
+};
+
+struct Agent::AssistJob {
+  enum class Stage { Navigate, Face, Locate, Reach, Pull, Retract, Check, Done };
+  uint32_t request_id = 0;
+  int requester = -1;
+  hal::Vec2 door;
+  hal::Vec2 approach;
+  Stage stage = Stage::Navigate;
+  double started_s = 0;
+  double stage_started_s = 0;
+  int approach_attempts = 0;
+  int open_attempts = 0;
+  std::optional<HandlePoint> handle;
+  std::vector<hal::JointVector> waypoints;
+  size_t waypoint = 0;
+  bool waiting_reply = false;
+};
+
+}  // namespace dvlc::onboard

@@ -1,0 +1,149 @@
+#include "onboard/agent/motion_controller.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dvlc::onboard {
+
+namespace {
+constexpr double kReplanPeriodS = 2.0;
+constexpr double kStuckWindowS = 12.0;  // no progress for this long: failed
+constexpr double kStuckDistance = 0.4;
+
+double wrap(double a) {
+  while (a > M_PI) a -= 2 * M_PI;
+  while (a < -M_PI) a += 2 * M_PI;
+  return a;
+}
+double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+}  // namespace
+
+MotionController::MotionController(const AgentConfig& cfg, hal::RobotHal& hal)
+    : cfg_(cfg), hal_(hal), astar_(cfg.astar) {
+  local_ = hal.flight ? make_drone_planner(cfg.local) : make_base_follower(cfg.local);
+}
+
+std::optional<double> MotionController::route_length(const GridMap& map, hal::Vec2 from, hal::Vec2 to) {
+  auto p = astar_.plan(map, from, to);
+  if (!p) return std::nullopt;
+  return p->length;
+}
+
+bool MotionController::replan(const GridMap& map, const hal::Pose& pose) {
+  ++stats_.plans;
+  auto path = astar_.plan(map, {pose.x, pose.y}, *goal_);
+  if (!path || path->points.empty()) {
+    ++stats_.plan_failures;
+    return false;
+  }
+  local_->set_path(shortcut_path(map, path->points, cfg_.astar.inflation_radius));
+  return true;
+}
+
+bool MotionController::go_to(const GridMap& map, const hal::Pose& pose, hal::Vec2 goal, double tolerance) {
+  if (!cfg_.geofence.contains(goal)) {
+    stop();
+    status_ = MotionStatus::Failed;
+    return false;
+  }
+  goal_ = goal;
+  tolerance_ = tolerance;
+  blocked_count_ = 0;
+  stuck_since_ = -1;
+  if (!replan(map, pose)) {
+    stop();
+    status_ = MotionStatus::Failed;
+    return false;
+  }
+  last_plan_t_ = last_t_;
+  status_ = MotionStatus::Moving;
+  return true;
+}
+
+void MotionController::stop() {
+  goal_.reset();
+  local_->clear();
+  if (hal_.flight) hal_.flight->hover();
+  if (hal_.base) hal_.base->stop();
+  if (status_ == MotionStatus::Moving) status_ = MotionStatus::Idle;
+}
+
+void MotionController::command(const VelocityCommand& c, const hal::Pose& pose) {
+  if (hal_.flight) {
+    double vx = c.vx, vy = c.vy;
+    // The geofence holds below every planner: never fly out of it.
+    const double lookahead = 0.5;
+    if (!cfg_.geofence.contains({pose.x + vx * lookahead, pose.y + vy * lookahead})) vx = vy = 0;
+    hal_.flight->command(vx, vy, 0.0, 0.0);
+  } else if (hal_.base) {
+    double v = c.v;
+    const hal::Vec2 ahead{pose.x + std::cos(pose.yaw) * v * 0.5, pose.y + std::sin(pose.yaw) * v * 0.5};
+    if (!cfg_.geofence.contains(ahead)) v = 0;
+    hal_.base->command(v, c.omega);
+  }
+}
+
+bool MotionController::face(const hal::Pose& pose, double yaw, double tolerance) {
+  const double e = wrap(yaw - pose.yaw);
+  if (std::fabs(e) < tolerance) {
+    if (hal_.base) hal_.base->command(0, 0);
+    return true;
+  }
+  if (hal_.base) hal_.base->command(0, std::clamp(2.0 * e, -cfg_.local.max_yaw_rate, cfg_.local.max_yaw_rate));
+  return hal_.flight != nullptr;  // a drone needs no heading: its cameras see all around
+}
+
+MotionStatus MotionController::update(const GridMap& map, const hal::Pose& pose, double t_s) {
+  if (last_t_ >= 0 && t_s > last_t_) {
+    const double dt = t_s - last_t_;
+    velocity_ = {(pose.x - last_pose_.x) / dt, (pose.y - last_pose_.y) / dt};
+    stats_.distance_m += std::hypot(pose.x - last_pose_.x, pose.y - last_pose_.y);
+  }
+  last_t_ = t_s;
+  last_pose_ = pose;
+  if (status_ != MotionStatus::Moving || !goal_) return status_;
+
+  if (dist({pose.x, pose.y}, *goal_) <= tolerance_) {
+    stop();
+    status_ = MotionStatus::Arrived;
+    return status_;
+  }
+  if (stuck_since_ < 0 || dist({pose.x, pose.y}, stuck_ref_) > kStuckDistance) {
+    stuck_since_ = t_s;
+    stuck_ref_ = {pose.x, pose.y};
+  } else if (t_s - stuck_since_ > kStuckWindowS) {
+    stop();
+    status_ = MotionStatus::Failed;
+    return status_;
+  }
+  if (t_s - last_plan_t_ > kReplanPeriodS) {
+    last_plan_t_ = t_s;
+    if (!replan(map, pose)) {
+      stop();
+      status_ = MotionStatus::Failed;
+      return status_;
+    }
+  }
+  VelocityCommand c = local_->step(map, pose, velocity_, t_s);
+  if (c.done) {
+    stop();
+    status_ = dist({pose.x, pose.y}, *goal_) <= tolerance_ + 0.3 ? MotionStatus::Arrived : MotionStatus::Failed;
+    return status_;
+  }
+  if (c.blocked) {
+    ++stats_.blocked;
+    command(VelocityCommand{}, pose);
+    if (++blocked_count_ > 30) {
+      stop();
+      status_ = MotionStatus::Failed;
+      return status_;
+    }
+    last_plan_t_ = -1e9;  // replan next step
+    return status_;
+  }
+  blocked_count_ = 0;
+  command(c, pose);
+  return status_;
+}
+
+}  // namespace dvlc::onboard

@@ -1,0 +1,59 @@
+#pragma once
+// Turns a high-level target p* into motion: A* for the route on the map, the
+// body's local planner for each control step, commands through the HAL.
+// Replans as the map grows; reports arrival or failure.
+#include <memory>
+#include <optional>
+
+#include "hal/robot_hal.hpp"
+#include "onboard/agent/agent_config.hpp"
+#include "onboard/planning/astar.hpp"
+#include "onboard/planning/local_planner.hpp"
+
+namespace dvlc::onboard {
+
+enum class MotionStatus { Idle, Moving, Arrived, Failed };
+
+struct MotionStats {
+  uint64_t plans = 0, plan_failures = 0, blocked = 0;
+  double distance_m = 0;
+};
+
+class MotionController {
+ public:
+  MotionController(const AgentConfig& cfg, hal::RobotHal& hal);
+  // Starts moving to `goal`; false (and no motion) when no route exists.
+  bool go_to(const GridMap& map, const hal::Pose& pose, hal::Vec2 goal, double tolerance);
+  void stop();
+  // One control step.
+  MotionStatus update(const GridMap& map, const hal::Pose& pose, double t_s);
+  // Turns the body in place towards a bearing (ground base); true when facing.
+  bool face(const hal::Pose& pose, double yaw, double tolerance = 0.08);
+  MotionStatus status() const { return status_; }
+  std::optional<hal::Vec2> goal() const { return goal_; }
+  const MotionStats& stats() const { return stats_; }
+  // Path length of a route from pose to goal on the map (m), or nothing.
+  std::optional<double> route_length(const GridMap& map, hal::Vec2 from, hal::Vec2 to);
+
+ private:
+  void command(const VelocityCommand& c, const hal::Pose& pose);
+  bool replan(const GridMap& map, const hal::Pose& pose);
+
+  const AgentConfig& cfg_;
+  hal::RobotHal& hal_;
+  Astar astar_;
+  std::unique_ptr<LocalPlanner> local_;
+  std::optional<hal::Vec2> goal_;
+  double tolerance_ = 0.3;
+  MotionStatus status_ = MotionStatus::Idle;
+  double last_plan_t_ = -1e9;
+  double last_t_ = -1;
+  hal::Pose last_pose_;
+  hal::Vec2 velocity_;
+  int blocked_count_ = 0;
+  double stuck_since_ = -1;
+  hal::Vec2 stuck_ref_;
+  MotionStats stats_;
+};
+
+}  // namespace dvlc::onboard

@@ -1,0 +1,55 @@
+#include "onboard/agent/task_history.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "onboard/agent/agent_events.hpp"
+
+namespace dvlc::onboard {
+
+void TaskHistory::add(int robot, const std::string& statement) {
+  entries_.push_back({robot, statement});
+  // Discoveries stay (they decide termination); other events age out first.
+  while (entries_.size() > max_) {
+    auto it = entries_.begin();
+    while (it != entries_.end() && it->statement.rfind("found ", 0) == 0) ++it;
+    if (it == entries_.end()) it = entries_.begin();
+    entries_.erase(it);
+  }
+}
+
+bool TaskHistory::already_found(const std::string& target, hal::Vec2 p, double same_distance) const {
+  for (const auto& f : found_)
+    if (f.target == target && std::hypot(f.position.x - p.x, f.position.y - p.y) < same_distance) return true;
+  return false;
+}
+
+bool TaskHistory::add_found(const FoundTarget& f, double same_distance, const std::string& statement) {
+  if (already_found(f.target, f.position, same_distance)) return false;
+  found_.push_back(f);
+  add(f.by, statement);
+  return true;
+}
+
+std::string found_statement(const std::string& target, bool is_room, hal::Vec2 p) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), "found %s%s at (%.1f, %.1f)", is_room ? "room " : "", target.c_str(), p.x, p.y);
+  return buf;
+}
+
+const char* to_string(AgentEventKind k) {
+  switch (k) {
+    case AgentEventKind::Mode: return "mode";
+    case AgentEventKind::Decision: return "decision";
+    case AgentEventKind::Discovery: return "discovery";
+    case AgentEventKind::AssistRequest: return "assist_request";
+    case AgentEventKind::AssistAccept: return "assist_accept";
+    case AgentEventKind::AssistDone: return "assist_done";
+    case AgentEventKind::DoorOpened: return "door_opened";
+    case AgentEventKind::Termination: return "termination";
+    case AgentEventKind::Fallback: return "fallback";
+  }
+  return "?";
+}
+
+}  // namespace dvlc::onboard

@@ -1,0 +1,44 @@
+#pragma once
+// The in-process mission: the world, one agent per robot with its own
+// reasoner and team link, all on the world's virtual clock, deterministic for
+// a seed. Writes report.json / report.md, the mini-maps and an animation.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "onboard/agent/agent_config.hpp"
+
+namespace dvlc::tools {
+
+struct RunOptions {
+  std::string scenario;          // name (config/scenarios/NAME.yaml) or file
+  std::string team_file;         // "" = default config/team.yaml
+  uint64_t seed = 1;
+  onboard::Policy policy = onboard::Policy::Dvlc;
+  onboard::Ablations ablations;
+  std::string reasoner = "builtin";  // builtin | http | replay
+  std::string vlm_url, vlm_model, vlm_key_file, replay_file, record_file;
+  double reasoning_latency_s = 2.0;  // mean modelled latency per call (builtin)
+  double link_latency_s = 0.05;
+  double link_loss = 0.0;
+  std::string out_dir;               // "" = write nothing
+  bool pictures = true;              // mini-maps and the animation
+  bool progress = true;              // a progress line on stderr
+  double control_period_s = 0.1;     // agents' tick
+  std::optional<double> budget_s;    // default: the scenario's
+};
+
+// The report of DESIGN.md (report.json), plus the timeline.
+using Report = nlohmann::json;
+
+// Runs one mission; throws std::runtime_error with a readable message for a
+// scenario or team file that cannot be loaded.
+Report run_mission(const RunOptions& opt);
+
+// Writes report.md next to report.json from a report.
+std::string report_markdown(const Report& r);
+
+}  // namespace dvlc::tools
