@@ -85,6 +85,8 @@ void Cia402Drive::configure(hal::Time now) {
       --config_pending_;
       if (!r.ok && !config_failed_) {
         config_failed_ = true;
+        // Not there yet: configure again when its heartbeat shows up.
+        retry_on_heartbeat_ = r.abort_code == sdo_abort::kTimeout;
         set_fault("configuring: " + r.error);
         sdo_.cancel(cfg_.node);
       }
@@ -168,7 +170,13 @@ void Cia402Drive::handle_emcy(const Emcy& e, hal::Time /*now*/) {
   if (e.error_code != 0) set_fault(emcy_text(e.error_code));
 }
 
-void Cia402Drive::handle_heartbeat(NmtState s, hal::Time /*now*/) {
+void Cia402Drive::handle_heartbeat(NmtState s, hal::Time now) {
+  if (retry_on_heartbeat_ && phase_ == DrivePhase::Fault) {
+    retry_on_heartbeat_ = false;
+    ++stats_.config_retries;
+    configure(now);
+    return;
+  }
   if (s == NmtState::BootUp && (phase_ == DrivePhase::Enabled || phase_ == DrivePhase::Enabling))
     set_fault("drive restarted (boot-up heartbeat); reconfigure with enable()");
 }

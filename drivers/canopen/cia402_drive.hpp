@@ -6,7 +6,9 @@
 // velocity (0x60FF) or target position (0x607A); TPDO1 = statusword + actual
 // velocity (0x606C) or actual position (0x6064). Units at this interface are
 // radians of the output shaft; the drive sees encoder counts of the motor.
-// Driven by CanopenMaster::poll(); never blocks.
+// A drive that does not answer while configuring is configured again as
+// soon as its heartbeat (boot-up) appears. Driven by CanopenMaster::poll();
+// never blocks.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -25,7 +27,7 @@ const char* to_string(DrivePhase p);
 
 struct DriveStats {
   uint64_t rpdo_sent = 0, tpdo_received = 0, emcy_received = 0, send_failures = 0, setpoints_acknowledged = 0;
-  uint64_t enables = 0, faults = 0;
+  uint64_t enables = 0, faults = 0, config_retries = 0;
 };
 
 class Cia402Drive {
@@ -81,6 +83,7 @@ class Cia402Drive {
   std::string fault_text_;
   int config_pending_ = 0;
   bool config_failed_ = false;
+  bool retry_on_heartbeat_ = false;
   bool nmt_started_ = false;
   hal::Time phase_since_{0};
   hal::Time last_rpdo_{0};

@@ -225,3 +225,17 @@ TEST(MasterSimDrive, StatusLinesArePrintable) {
   EXPECT_NE(s.find("operation-enabled"), std::string::npos) << s;
   EXPECT_NE(rig.sims.status().find("sim drive 1"), std::string::npos);
 }
+
+TEST(MasterSimDrive, LateDriveIsConfiguredWhenItsHeartbeatAppears) {
+  CanRig rig("ms_late");
+  auto cfg = BaseConfig::defaults();
+  CanBase base(rig.master, cfg);
+  base.configure(rig.clock.now());
+  rig.run(400ms);  // nobody answers: configuration times out
+  EXPECT_EQ(base.state(), hal::ActuatorState::Fault);
+  rig.sims.add_base_drives(cfg);  // the drives power up late
+  rig.run(500ms);
+  EXPECT_TRUE(base.left().enabled()) << rig.master.status();
+  EXPECT_TRUE(base.right().enabled());
+  EXPECT_EQ(base.left().stats().config_retries, 1u);
+}
