@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace dvlc::onboard {
@@ -240,6 +241,14 @@ std::optional<std::vector<hal::JointVector>> ArmPlanner::plan(const hal::JointVe
   }
   stats_.last_waypoints = out.size();
   return out;
+}
+
+std::string ArmPlanner::status() const {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "arm planner: %zu IK (%zu failed), %zu plans (%zu direct, %zu failed), last %zu -> %zu",
+                stats_.ik_calls, stats_.ik_failures, stats_.plans, stats_.direct_plans, stats_.plan_failures,
+                stats_.last_raw_waypoints, stats_.last_waypoints);
+  return buf;
 }
 
 std::optional<std::vector<hal::JointVector>> ArmPlanner::straight_line(const hal::JointVector& from, double dx,

@@ -7,6 +7,7 @@
 #include <array>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "hal/arm_model.hpp"
@@ -67,6 +68,7 @@ class ArmPlanner {
   static std::vector<hal::JointVector> interpolate(const std::vector<hal::JointVector>& path, double max_step);
   const hal::ArmModel& model() const { return model_; }
   const ArmPlannerStats& stats() const { return stats_; }
+  std::string status() const;
 
  private:
   std::optional<hal::JointVector> solve_ik(const Vec3& target, const Vec3* approach, double approach_weight,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "onboard/planning/distance_field.hpp"
 
@@ -99,6 +100,13 @@ VelocityCommand BasePathFollower::step(const GridMap& map, const hal::Pose& pose
   cmd.v = v;
   cmd.omega = omega;
   return cmd;
+}
+
+std::string BasePathFollower::status() const {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "base follower: %zu steps, %zu blocked, %zu turning in place", stats_.steps,
+                stats_.blocked_steps, stats_.turn_in_place_steps);
+  return buf;
 }
 
 std::unique_ptr<LocalPlanner> make_base_follower(const LocalPlannerConfig& cfg) {

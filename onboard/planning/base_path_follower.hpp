@@ -3,6 +3,7 @@
 // place when the heading error is large, forward speed limited by the
 // acceleration and by braking to the goal, and an obstacle check on the grid
 // along the way ahead (blocked = true when it is occupied).
+#include <string>
 #include <vector>
 
 #include "onboard/planning/local_planner.hpp"
@@ -26,6 +27,7 @@ class BasePathFollower : public LocalPlanner {
   VelocityCommand step(const GridMap& map, const hal::Pose& pose, hal::Vec2 velocity, double t_s) override;
   void clear() override;
   const BaseFollowerStats& stats() const { return stats_; }
+  std::string status() const;
 
  private:
   // Is the way ahead (route from the progress point, and the straight line to

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace dvlc::onboard {
 namespace {
@@ -21,7 +22,19 @@ hal::Vec2 clamp_norm(hal::Vec2 v, double max) {
 
 }  // namespace
 
-DroneTrajectoryPlanner::DroneTrajectoryPlanner(const LocalPlannerConfig& cfg) : cfg_(cfg) {
+namespace {
+AstarConfig local_astar_config(const LocalPlannerConfig& cfg) {
+  AstarConfig a;
+  a.inflation_radius = cfg.radius + 0.15;
+  a.unknown_is_free = true;
+  a.unknown_cost = 1.0;
+  a.max_expansions = 60000;
+  return a;
+}
+}  // namespace
+
+DroneTrajectoryPlanner::DroneTrajectoryPlanner(const LocalPlannerConfig& cfg)
+    : cfg_(cfg), local_astar_(local_astar_config(cfg)) {
   opt_cfg_.dt = kKnotInterval;
   opt_cfg_.max_speed = 0.9 * cfg.max_speed;
   opt_cfg_.max_accel = 0.9 * cfg.max_accel;
@@ -40,8 +53,8 @@ void DroneTrajectoryPlanner::clear() {
   last_cmd_ = {};
 }
 
-std::vector<hal::Vec2> DroneTrajectoryPlanner::initial_control_points(hal::Vec2 p, hal::Vec2 v, hal::Vec2 a,
-                                                                      bool& reaches_goal) const {
+std::vector<hal::Vec2> DroneTrajectoryPlanner::initial_control_points(const GridMap& map, hal::Vec2 p, hal::Vec2 v,
+                                                                      hal::Vec2 a, bool& reaches_goal) {
   const double s0 = route_.progress();
   reaches_goal = s0 + kHorizon >= route_.length();
   std::vector<hal::Vec2> local{p};
@@ -50,6 +63,19 @@ std::vector<hal::Vec2> DroneTrajectoryPlanner::initial_control_points(hal::Vec2 
   const double join = std::min(route_.length(), s0 + std::min(kJoinDistance, route_.remaining()));
   for (const auto& q : route_.slice(join, s0 + kHorizon))
     if (norm({q.x - local.back().x, q.y - local.back().y}) > 1e-6) local.push_back(q);
+  bool clear = true;
+  {
+    PathTracker check;
+    check.set(local);
+    for (double s = 0; clear && s <= check.length(); s += 0.5 * map.resolution())
+      clear = !occupied_near(map, check.at(s), cfg_.radius + 0.05);
+  }
+  if (!clear && local.size() >= 2) {
+    if (const auto detour = local_astar_.plan(map, p, local.back())) {
+      ++stats_.local_detours;
+      local = shortcut_path(map, detour->points, cfg_.radius + 0.15);
+    }
+  }
   PathTracker ref;
   ref.set(local);
   const double total = ref.length();
@@ -88,7 +114,7 @@ bool DroneTrajectoryPlanner::replan(const GridMap& map, hal::Vec2 p, hal::Vec2 v
   const hal::Vec2 a =
       traj_ok_ ? clamp_norm(traj_.acceleration(t_s - plan_t_), cfg_.max_accel) : hal::Vec2{};
   bool reaches_goal = false;
-  auto ctrl = initial_control_points(p, v, a, reaches_goal);
+  auto ctrl = initial_control_points(map, p, v, a, reaches_goal);
   const double half = kHorizon + kFieldMargin;
   const int cells = static_cast<int>(std::ceil(2 * half / map.resolution()));
   field_.build_window(map, map.to_cell(p.x - half, p.y - half), cells, cells, false);
@@ -184,6 +210,16 @@ VelocityCommand DroneTrajectoryPlanner::step(const GridMap& map, const hal::Pose
     return c;
   }
   return limit(pure_pursuit(p), dt);
+}
+
+std::string DroneTrajectoryPlanner::status() const {
+  char buf[224];
+  std::snprintf(buf, sizeof buf,
+                "drone planner: %zu steps, %zu replans, %zu failures, %zu fallback, %zu blocked, %zu detours, "
+                "last %d points / %d iterations",
+                stats_.steps, stats_.replans, stats_.optimisation_failures, stats_.fallback_steps, stats_.blocked_steps,
+                stats_.local_detours, stats_.last_control_points, stats_.last_iterations);
+  return buf;
 }
 
 std::unique_ptr<LocalPlanner> make_drone_planner(const LocalPlannerConfig& cfg) {

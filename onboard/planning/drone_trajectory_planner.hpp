@@ -7,8 +7,10 @@
 // trajectory meets an occupied cell. step() samples the spline, adds a small
 // position feedback and clamps to max_speed and max_accel; when the
 // optimisation fails it falls back to pure pursuit on the route.
+#include <string>
 #include <vector>
 
+#include "onboard/planning/astar.hpp"
 #include "onboard/planning/bspline_optimizer.hpp"
 #include "onboard/planning/distance_field.hpp"
 #include "onboard/planning/local_planner.hpp"
@@ -23,6 +25,7 @@ struct DroneTrajectoryStats {
   size_t optimisation_failures = 0;  // collision or solver failure
   size_t fallback_steps = 0;          // pure pursuit used
   size_t blocked_steps = 0;
+  size_t local_detours = 0;  // local A* used as the reference
   int last_control_points = 0;
   int last_iterations = 0;
 };
@@ -49,10 +52,14 @@ class DroneTrajectoryPlanner : public LocalPlanner {
   const UniformBspline& trajectory() const { return traj_; }
   bool has_trajectory() const { return traj_ok_; }
   const DroneTrajectoryStats& stats() const { return stats_; }
+  std::string status() const;
 
  private:
   // Initial control points along the route from p (after the 3 start points).
-  std::vector<hal::Vec2> initial_control_points(hal::Vec2 p, hal::Vec2 v, hal::Vec2 a, bool& reaches_goal) const;
+  // When the route ahead meets an obstacle (the map changed since the route
+  // was planned), the reference is a local A* detour instead.
+  std::vector<hal::Vec2> initial_control_points(const GridMap& map, hal::Vec2 p, hal::Vec2 v, hal::Vec2 a,
+                                                bool& reaches_goal);
   bool trajectory_collides(const GridMap& map, double from_t) const;
   bool route_blocked_ahead(const GridMap& map, double dist) const;
   hal::Vec2 pure_pursuit(hal::Vec2 p) const;
@@ -60,6 +67,7 @@ class DroneTrajectoryPlanner : public LocalPlanner {
 
   LocalPlannerConfig cfg_;
   BsplineOptimizerConfig opt_cfg_;
+  Astar local_astar_;
   PathTracker route_;
   DistanceField field_;
   UniformBspline traj_;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "onboard/planning/astar.hpp"
 #include "onboard/planning/base_path_follower.hpp"
 #include "onboard/planning/local_planner.hpp"
 
@@ -113,4 +114,34 @@ TEST(BaseFollower, EmptyPathIsDone) {
   const auto c = f->step(free_map(), hal::Pose{}, {}, 0.0);
   EXPECT_TRUE(c.done);
   EXPECT_EQ(c.v, 0.0);
+}
+
+TEST(BaseFollower, FollowsAstarRouteThroughDoorwayWithoutFalseBlocks) {
+  // Two rooms joined by a 1 m doorway in a wall at x = 5.
+  GridMap m = free_map();
+  for (int y = 0; y < 100; ++y)
+    if (y < 45 || y >= 55) {
+      m.set({50, y}, Cell::Occupied);
+      m.set({51, y}, Cell::Occupied);
+    }
+  AstarConfig ac;  // inflation 0.35 > body radius 0.3
+  Astar astar(ac);
+  const auto route = astar.plan(m, {2.0, 8.0}, {8.0, 1.5});
+  ASSERT_TRUE(route);
+  LocalPlannerConfig cfg;
+  cfg.max_speed = 0.8;
+  cfg.max_accel = 1.0;
+  auto f = make_base_follower(cfg);
+  f->set_path(shortcut_path(m, route->points, ac.inflation_radius));
+  Unicycle u;
+  u.pose = {2.0, 8.0, 0, 0};
+  bool done = false;
+  for (int t = 0; t < 3000 && !done; ++t) {
+    const auto c = f->step(m, u.pose, u.velocity(), t * 0.05);
+    ASSERT_FALSE(c.blocked) << "at " << u.pose.x << "," << u.pose.y;
+    done = c.done;
+    u.integrate(c.v, c.omega, 0.05);
+    ASSERT_NE(m.at_world(u.pose.x, u.pose.y), Cell::Occupied);
+  }
+  EXPECT_TRUE(done);
 }

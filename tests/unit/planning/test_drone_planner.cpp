@@ -146,3 +146,43 @@ TEST(DronePlanner, BlockedWhenRouteIsWalledOff) {
   }
   EXPECT_TRUE(blocked);
 }
+
+TEST(DronePlanner, NewObstacleOnTrajectoryIsAvoided) {
+  GridSpec spec;
+  spec.resolution = 0.1;
+  spec.width = 140;
+  spec.height = 80;
+  GridMap m(spec);
+  for (auto& c : m.cells()) c = Cell::Free;
+  LocalPlannerConfig cfg;
+  cfg.max_speed = 1.5;
+  cfg.max_accel = 1.5;
+  DroneTrajectoryPlanner planner(cfg);
+  planner.set_path({{1.0, 4.0}, {13.0, 4.0}});
+  hal::Pose pose{1.0, 4.0, 1.0, 0};
+  hal::Vec2 vel{0, 0};
+  const double dt = 0.05;
+  bool appeared = false, done = false, blocked = false;
+  double min_clear = 1e9;
+  for (int k = 0; k < 600 && !done && !blocked; ++k) {
+    if (!appeared && pose.x > 3.0) {  // a 0.4 m box appears on the route at x = 7
+      for (int y = 38; y < 42; ++y)
+        for (int x = 68; x < 72; ++x) m.set({x, y}, Cell::Occupied);
+      appeared = true;
+    }
+    const auto c = planner.step(m, pose, vel, k * dt);
+    done = c.done;
+    blocked = c.blocked;
+    EXPECT_LE(std::hypot(c.vx, c.vy), cfg.max_speed + 1e-6);
+    EXPECT_LE(std::hypot(c.vx - vel.x, c.vy - vel.y) / dt, cfg.max_accel * 1.01);
+    vel = {c.vx, c.vy};
+    pose.x += vel.x * dt;
+    pose.y += vel.y * dt;
+    if (appeared) min_clear = std::min(min_clear, clearance(m, {pose.x, pose.y}));
+  }
+  EXPECT_TRUE(done);  // around the box by a local detour
+  EXPECT_FALSE(blocked);
+  EXPECT_GT(min_clear, cfg.radius);
+  std::printf("new obstacle: %s, min clearance %.2f, replans %zu, failures %zu\n", done ? "avoided" : "blocked",
+              min_clear, planner.stats().replans, planner.stats().optimisation_failures);
+}
