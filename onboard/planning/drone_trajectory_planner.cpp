@@ -68,7 +68,7 @@ std::vector<hal::Vec2> DroneTrajectoryPlanner::initial_control_points(const Grid
     PathTracker check;
     check.set(local);
     for (double s = 0; clear && s <= check.length(); s += 0.5 * map.resolution())
-      clear = !occupied_near(map, check.at(s), cfg_.radius + 0.05);
+      clear = !occupied_near(map, check.at(s), cfg_.radius);
   }
   if (!clear && local.size() >= 2) {
     if (const auto detour = local_astar_.plan(map, p, local.back())) {

@@ -119,14 +119,17 @@ void BM_DroneFlight(benchmark::State& state) {
   const GridMap m = house();
   const auto route = house_route(m);
   FlightState s;
+  size_t detours = 0;
   for (auto _ : state) {
     DroneTrajectoryPlanner planner(LocalPlannerConfig{});
     planner.set_path(route);
     s = fly(m, planner, 60.0);
+    detours = planner.stats().local_detours;
   }
   state.counters["sim_s"] = s.t;
   state.counters["replans"] = static_cast<double>(s.replans);
   state.counters["done"] = s.done;
+  state.counters["detours"] = static_cast<double>(detours);
 }
 BENCHMARK(BM_DroneFlight)->Unit(benchmark::kMillisecond);
 
