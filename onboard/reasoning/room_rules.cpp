@@ -14,7 +14,7 @@ namespace {
 
 struct Extra {
   std::string_view cls;
-  std::initializer_list<std::pair<std::string_view, int>> types;
+  std::vector<std::pair<std::string_view, int>> types;
 };
 // Where the hal room_hint alone says too much or too little.
 const std::vector<Extra>& extras() {
