@@ -1,0 +1,1 @@
+dvlc_bench(NAME bench_sim_sensors SOURCES bench_sim_sensors.cpp DEPS dvlc_sim_world dvlc_sim_sensors)
