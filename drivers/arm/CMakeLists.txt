@@ -1,1 +1,1 @@
-dvlc_library(NAME dvlc_drivers_arm PUBLIC_DEPS dvlc_drivers_canopen)
+dvlc_library(NAME dvlc_drivers_arm PUBLIC_DEPS dvlc_drivers_canopen dvlc_drivers_base)
