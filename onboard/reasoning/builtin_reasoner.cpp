@@ -20,8 +20,8 @@ ReasonerReply BuiltinReasoner::answer(const ReasonerRequest& q) {
     case PromptType::TaskSummary: r.reply = to_json(builtin_task_summary(read_task_summary(q))); break;
     case PromptType::Termination: r.reply = to_json(builtin_termination(read_termination(q))); break;
   }
-  r.completion_tokens = static_cast<int>(r.reply.dump().size() / 4);
-  r.prompt_tokens = static_cast<int>(q.user.dump().size() / 4);
+  r.completion_tokens = static_cast<int>(r.reply.dump(-1, ' ', false, Json::error_handler_t::replace).size() / 4);
+  r.prompt_tokens = static_cast<int>(q.user.dump(-1, ' ', false, Json::error_handler_t::replace).size() / 4);
   return r;
 }
 

@@ -2,6 +2,20 @@
 // Strict parsing and validation of model replies, one pure function per
 // contract. A reply is accepted only when every field has the right type and
 // lies in the offered set; otherwise the error says which field and why.
+//
+// Policy: contract fields must be present with their exact JSON type
+// (integers are JSON integers, so 3.0 and "3" are rejected; booleans are JSON
+// booleans, so "true" is rejected). Extra fields are tolerated and ignored.
+// Ids: explore_area_id in candidate_ids; place-selection id in the offered
+// room_ids (action 1) or object_ids (action 2), no id for action -1; room
+// results cover every offered area id exactly once with areaType one of
+// room_types() or "Unknown". Photos are numbered 0..n-1 in request order;
+// in_which_photo is non-empty and duplicate-free when found, empty when not.
+// Boxes are [x_min, y_min, x_max, y_max] in pixels, 0 <= min < max <= size;
+// the blocked-door "no" answer must be null / [0,0,0,0]. Strings are bounded
+// in characters: descriptions, task_assign and statement by
+// kMaxStatementChars, all others by kMaxShortChars (the contracts' word
+// limits are kept by the built-in reasoner, not enforced here).
 #include <set>
 #include <string>
 #include <variant>
