@@ -105,6 +105,10 @@ TEST(Failsafe, WheelsStopWithin400msAfterTheMasterIsKilled) {
   const double ms = std::stod(stop.substr(std::string("STOP_TIME_MS ").size()));
   std::printf("failsafe: wheels at 0 %.1f ms after SIGKILL of the master (limit 400 ms)\n", ms);
   RecordProperty("stop_time_ms", std::to_string(ms));
+  if (FILE* out = std::fopen(CAN_FAILSAFE_REPORT, "w")) {  // for make test, which hides passing output
+    std::fprintf(out, "failsafe stop time %.1f ms after SIGKILL of the master (limit 400 ms)\n", ms);
+    std::fclose(out);
+  }
   EXPECT_LT(ms, 400.0);
   EXPECT_GT(ms, 100.0) << "stopped too early: not the failsafe";
 }
