@@ -1,0 +1,10 @@
+#pragma once
+// Sub-commands of `dvlc`; each lives in <name>_command.cpp.
+#include <CLI/CLI.hpp>
+
+namespace dvlc::tools {
+
+void add_run_command(CLI::App& app, int& exit_code);
+void add_demo_command(CLI::App& app, int& exit_code);
+
+}  // namespace dvlc::tools

@@ -1,0 +1,12 @@
+// dvlc: the operator's and developer's command.
+#include "tools/dvlc/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"dvlc: heterogeneous robot teams that carry out plain-language missions"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  dvlc::tools::add_run_command(app, exit_code);
+  dvlc::tools::add_demo_command(app, exit_code);
+  CLI11_PARSE(app, argc, argv);
+  return exit_code;
+}

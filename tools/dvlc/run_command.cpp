@@ -1,0 +1,93 @@
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "tools/dvlc/commands.hpp"
+#include "tools/runner/mission_runner.hpp"
+
+namespace dvlc::tools {
+
+namespace {
+struct RunArgs {
+  RunOptions opt;
+  std::string policy = "dvlc";
+  bool no_pictures = false, quiet = false;
+};
+
+void print_outcome(const Report& r, const std::string& out) {
+  fmt::print("{}: {} in {} sim s, steps {} (total {}), wall {} s ({}x real time)\n", r["scenario"].get<std::string>(),
+             r["success"].get<bool>() ? "SUCCESS" : "FAILED",
+             r["completion_time_s"].is_null() ? "-" : r["completion_time_s"].dump(), r["steps"].dump(),
+             r["total_steps"].get<int>(), r["wall_time_s"].dump(), r["speedup"].dump());
+  for (const auto& f : r["found"])
+    fmt::print("  found {} (robot {}, {} s)\n", f["target"].get<std::string>(), f["by"].get<int>(), f["time_s"].dump());
+  for (const auto& f : r["rooms"])
+    fmt::print("  room {} (robot {}, {} s)\n", f["target"].get<std::string>(), f["by"].get<int>(), f["time_s"].dump());
+  for (const auto& f : r["doors_opened"])
+    fmt::print("  door {} opened (robot {}, {} s)\n", f["door"].get<std::string>(), f["by"].get<int>(), f["time_s"].dump());
+  if (!r["failure_stage"].is_null()) fmt::print("  failure stage: {}\n", r["failure_stage"].get<std::string>());
+  if (!out.empty())
+    fmt::print("  report: {0}/report.json, {0}/report.md; pictures: {0}/tracks.png, {0}/animation.gif, {0}/minimaps/\n", out);
+}
+
+int execute(const RunArgs& a) {
+  RunOptions opt = a.opt;
+  opt.policy = a.policy == "greedy" ? onboard::Policy::Greedy : onboard::Policy::Dvlc;
+  opt.pictures = !a.no_pictures;
+  opt.progress = !a.quiet;
+  try {
+    const Report r = run_mission(opt);
+    print_outcome(r, opt.out_dir);
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "dvlc run: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+void add_options(CLI::App* c, RunArgs& a) {
+  c->add_option("--seed", a.opt.seed, "seed of the trial (sensor noise, reasoning latency)");
+  c->add_option("--policy", a.policy, "dvlc or greedy")->check(CLI::IsMember({"dvlc", "greedy"}));
+  c->add_option("--team", a.opt.team_file, "team file (default config/team.yaml)");
+  c->add_option("--reasoner", a.opt.reasoner, "builtin | http | replay");
+  c->add_option("--vlm-url", a.opt.vlm_url, "OpenAI-compatible base URL, e.g. http://127.0.0.1:8000/v1");
+  c->add_option("--vlm-model", a.opt.vlm_model, "model name for the HTTP backend");
+  c->add_option("--vlm-key-file", a.opt.vlm_key_file, "file holding the API key (mode 0600)");
+  c->add_option("--record", a.opt.record_file, "write a JSONL transcript of every reasoner call");
+  c->add_option("--replay", a.opt.replay_file, "answer from a recorded transcript");
+  c->add_option("--latency", a.opt.reasoning_latency_s, "mean modelled reasoning latency per call (s)");
+  c->add_option("--link-latency", a.opt.link_latency_s, "team link latency (s)");
+  c->add_option("--link-loss", a.opt.link_loss, "team message loss probability");
+  c->add_flag("--no-capability-awareness", a.opt.ablations.no_capability_awareness, "ablation");
+  c->add_flag("--text-only", a.opt.ablations.text_only, "ablation: no images to the reasoner");
+  c->add_flag("--no-pictures", a.no_pictures, "skip mini-maps and the animation");
+  c->add_flag("--quiet", a.quiet, "no progress line");
+}
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<RunArgs>();
+  auto* c = app.add_subcommand("run", "run one mission in-process on the virtual clock");
+  c->add_option("--scenario", a->opt.scenario, "scenario name (config/scenarios) or file")->required();
+  c->add_option("--out", a->opt.out_dir, "output folder for report.json and pictures")->required();
+  add_options(c, *a);
+  c->callback([a, &exit_code] { exit_code = execute(*a); });
+}
+
+void add_demo_command(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<RunArgs>();
+  a->opt.scenario = "home";
+  a->opt.out_dir = "out/demo";
+  auto* c = app.add_subcommand("demo", "the home mission: find the clock and check the garage");
+  c->add_option("--scenario", a->opt.scenario, "scenario (default home)");
+  c->add_option("--out", a->opt.out_dir, "output folder (default out/demo)");
+  add_options(c, *a);
+  c->callback([a, &exit_code] {
+    fmt::print("dvlc demo: two drones and a mobile manipulator, scenario '{}', instruction from the scenario file\n",
+               a->opt.scenario);
+    exit_code = execute(*a);
+  });
+}
+
+}  // namespace dvlc::tools

@@ -1,0 +1,314 @@
+#include "tools/runner/mission_runner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "onboard/agent/agent.hpp"
+#include "onboard/daemon/team_config.hpp"
+#include "onboard/reasoning/builtin_reasoner.hpp"
+#include "onboard/reasoning/image_codec.hpp"
+#include "onboard/reasoning/latency_reasoner.hpp"
+#include "onboard/team/memory_team_link.hpp"
+#include "sim_hal/sensors/topdown_renderer.hpp"
+#include "sim_hal/sim_robot.hpp"
+#include "sim_hal/world/mission_scorer.hpp"
+#include "sim_hal/world/scenario_loader.hpp"
+#include "tools/runner/gif_writer.hpp"
+#include "tools/runner/reasoner_factory.hpp"
+
+namespace dvlc::tools {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using onboard::AgentEvent;
+using onboard::AgentEventKind;
+
+namespace {
+
+constexpr double kMapMargin = 2.0;        // grid beyond the operating area (m)
+constexpr double kAnimationPeriodS = 2.0; // one GIF frame per this much sim time
+constexpr int kAnimationMaxWidth = 640;
+
+sim::Scenario load_scenario(const std::string& name) {
+  auto path = sim::resolve_scenario(name);
+  if (!path) throw std::runtime_error("scenario '" + name + "' not found (a file, or a name in config/scenarios/)");
+  auto r = sim::load_scenario_file(*path);
+  if (!r.ok()) {
+    std::string msg = "scenario " + *path + " is invalid:";
+    for (const auto& e : r.errors) msg += "\n  " + e.file + ":" + std::to_string(e.line) + ": " + e.field + ": " + e.message;
+    throw std::runtime_error(msg);
+  }
+  return r.scenario;
+}
+
+onboard::AgentConfig agent_config(const onboard::TeamConfig& team, const onboard::TeamMember& me,
+                                  const sim::Scenario& sc, const RunOptions& opt) {
+  onboard::AgentConfig c;
+  c.self = me.description;
+  c.team = team.descriptions();
+  c.leader = team.leader;
+  c.policy = opt.policy;
+  c.ablations = opt.ablations;
+  // The operating area is known (the site's outline); the building is not.
+  c.geofence = {-0.5, -0.5, sc.size.x + 0.5, sc.size.y + 0.5};
+  c.grid.resolution = 0.1;
+  c.grid.origin_x = -kMapMargin;
+  c.grid.origin_y = -kMapMargin;
+  c.grid.width = static_cast<int>(std::ceil((sc.size.x + 2 * kMapMargin) / c.grid.resolution));
+  c.grid.height = static_cast<int>(std::ceil((sc.size.y + 2 * kMapMargin) / c.grid.resolution));
+  const bool drone = me.description.robot_type == "drone";
+  c.mapper.voxel = c.grid.resolution;
+  // A drone's obstacles are what it would hit at its altitude; the ground
+  // robot's are everything on the floor.
+  c.mapper.min_z = drone ? std::max(0.3, me.altitude - 0.4) : 0.1;
+  c.mapper.max_z = drone ? me.altitude + 0.3 : 1.3;
+  c.astar.inflation_radius = me.radius + 0.1;
+  c.local.max_speed = me.max_speed;
+  c.local.max_accel = me.max_accel;
+  c.local.radius = me.radius;
+  return c;
+}
+
+struct Timeline {
+  json events = json::array();
+  sim::MissionEvidence evidence;
+  std::map<int, int> steps;
+  bool door_jobs = false;
+};
+
+}  // namespace
+
+Report run_mission(const RunOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  sim::Scenario sc = load_scenario(opt.scenario);
+  const std::string team_file = opt.team_file.empty() ? onboard::default_team_file() : opt.team_file;
+  auto tr = onboard::load_team_config(team_file);
+  if (!tr.ok()) {
+    std::string msg = "team file is invalid:";
+    for (const auto& e : tr.errors) msg += "\n  " + e;
+    throw std::runtime_error(msg);
+  }
+  const double budget = opt.budget_s.value_or(sc.mission.budget_s);
+
+  sim::WorldOptions wopt;
+  wopt.seed = opt.seed;
+  sim::World world(sc, wopt);
+  const hal::Clock& clock = world.clock();
+
+  onboard::MemoryTeamBus bus(clock, hal::from_seconds(opt.link_latency_s), opt.link_loss, opt.seed * 7919 + 1);
+  struct Member {
+    std::unique_ptr<sim::SimRobot> robot;
+    std::unique_ptr<onboard::Reasoner> reasoner;
+    std::unique_ptr<onboard::MemoryTeamLink> link;
+    std::unique_ptr<onboard::Agent> agent;
+    std::vector<hal::Vec2> track;
+  };
+  std::vector<Member> team;
+  Timeline tl;
+  const bool write = !opt.out_dir.empty();
+  if (write) fs::create_directories(fs::path(opt.out_dir) / "minimaps");
+
+  auto sink = [&](const AgentEvent& e) {
+    const double t = hal::to_seconds(e.time);
+    if (e.kind == AgentEventKind::Mode) return;
+    tl.events.push_back({{"t", std::round(t * 10) / 10}, {"robot", e.robot}, {"event", onboard::to_string(e.kind)},
+                         {"detail", e.detail}, {"position", {std::round(e.position.x * 100) / 100, std::round(e.position.y * 100) / 100}}});
+    if (e.kind == AgentEventKind::Discovery)
+      tl.evidence.reports.push_back({e.robot, t, e.detail, e.position, e.is_room});
+    if (e.kind == AgentEventKind::Termination && !tl.evidence.termination_s) tl.evidence.termination_s = t;
+    if (e.kind == AgentEventKind::AssistAccept || e.kind == AgentEventKind::DoorOpened) tl.door_jobs = true;
+  };
+
+  for (const auto& start : sc.robots) {
+    const auto* me = tr.team.find(start.id);
+    if (!me) throw std::runtime_error(fmt::format("scenario robot {} is not in the team file {}", start.id, team_file));
+    const bool drone = me->description.robot_type == "drone";
+    auto scfg = sim::SimRobotConfig::for_type(start.id, drone ? sim::BodyType::Drone : sim::BodyType::MobileManipulator);
+    if (drone) {
+      scfg.drone.max_speed = me->max_speed;
+      scfg.drone.max_accel = me->max_accel;
+      scfg.drone.radius = me->radius;
+      scfg.drone.start_altitude = me->altitude;
+    } else {
+      scfg.base.max_speed = me->max_speed;
+      scfg.base.radius = me->radius;
+    }
+    Member m;
+    m.robot = sim::SimRobot::create(world, scfg);
+    m.reasoner = make_reasoner(opt, start.id, clock);
+    m.link = std::make_unique<onboard::MemoryTeamLink>(bus, start.id);
+    m.agent = std::make_unique<onboard::Agent>(agent_config(tr.team, *me, sc, opt), m.robot->hal(), *m.reasoner,
+                                               *m.link, sink);
+    if (write && opt.pictures) {
+      const std::string dir = (fs::path(opt.out_dir) / "minimaps").string();
+      const int id = start.id;
+      m.agent->set_minimap_sink([dir, id](const hal::Image& img, int step) {
+        onboard::write_png(fmt::format("{}/robot{}_step{:03d}.png", dir, id, step), img);
+      });
+    }
+    team.push_back(std::move(m));
+  }
+  for (auto& m : team) m.agent->start_mission(sc.mission.instruction);
+
+  std::unique_ptr<sim::TopdownRenderer> topdown;
+  std::unique_ptr<GifWriter> gif;
+  if (write && opt.pictures) {
+    sim::TopdownStyle style;
+    style.px_per_m = std::min(40.0, kAnimationMaxWidth / (sc.size.x + 2.0));
+    style.object_labels = false;
+    topdown = std::make_unique<sim::TopdownRenderer>(world, style);
+    gif = std::make_unique<GifWriter>((fs::path(opt.out_dir) / "animation.gif").string(), topdown->width(),
+                                      topdown->height(), 20);
+  }
+
+  const int steps_per_tick = std::max(1, static_cast<int>(std::lround(opt.control_period_s / hal::to_seconds(world.dt()))));
+  double next_frame = 0, next_progress_wall = 1.0;
+  auto all_done = [&] {
+    return std::all_of(team.begin(), team.end(), [](const Member& m) { return m.agent->done(); });
+  };
+  while (world.time_s() < budget && !all_done()) {
+    for (int i = 0; i < steps_per_tick; ++i) world.step();
+    for (auto& m : team) {
+      m.agent->tick();
+      const auto p = m.robot->body().pose();
+      if (m.track.empty() || std::hypot(m.track.back().x - p.x, m.track.back().y - p.y) > 0.2) m.track.push_back({p.x, p.y});
+    }
+    if (gif && world.time_s() >= next_frame) {
+      next_frame += kAnimationPeriodS;
+      hal::Image f = topdown->render_bodies();
+      std::map<int, std::vector<hal::Vec2>> tracks;
+      for (auto& m : team) tracks[m.robot->config().id] = m.track;
+      topdown->overlay_tracks(f, tracks);
+      gif->add_frame(f);
+    }
+    if (opt.progress) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (wall >= next_progress_wall) {
+        next_progress_wall = wall + 1.0;
+        std::string modes;
+        for (auto& m : team)
+          modes += fmt::format(" r{}:{}/{}", m.robot->config().id, onboard::to_string(m.agent->status().mode), m.agent->steps());
+        std::fprintf(stderr, "\r[dvlc run] %s sim %6.1f/%4.0f s  %5.1fx real time  found %zu %s   ", sc.name.c_str(),
+                     world.time_s(), budget, world.time_s() / std::max(1e-9, wall),
+                     tl.evidence.reports.size(), modes.c_str());
+        std::fflush(stderr);
+      }
+    }
+  }
+  for (auto& m : team) m.agent->halt();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  if (opt.progress) std::fprintf(stderr, "\n");
+
+  for (const auto& e : world.events())
+    if (e.kind == sim::WorldEvent::Kind::DoorOpened)
+      tl.evidence.doors.push_back({e.door, e.robot, hal::to_seconds(e.t)});
+  tl.evidence.door_help_attempted = tl.door_jobs;
+  tl.evidence.team_out_of_targets = std::all_of(team.begin(), team.end(), [](const Member& m) {
+    return m.agent->status().mode == onboard::Mode::Explore && !m.agent->status().target;
+  });
+  const auto score = sim::score_mission(sc, tl.evidence);
+
+  Report r;
+  r["scenario"] = sc.name;
+  r["scenario_file"] = sc.file;
+  r["seed"] = opt.seed;
+  r["policy"] = opt.policy == onboard::Policy::Dvlc ? "dvlc" : "greedy";
+  r["reasoner"] = opt.reasoner;
+  r["instruction"] = sc.mission.instruction;
+  r["success"] = score.success;
+  r["completion_time_s"] = score.completion_time_s ? json(std::round(*score.completion_time_s * 10) / 10) : json();
+  r["budget_s"] = budget;
+  json steps = json::object(), bytes = json::object(), calls = json::object(), reasoning = json::object();
+  int total = 0;
+  std::vector<double> cycle;
+  for (auto& m : team) {
+    const std::string id = std::to_string(m.robot->config().id);
+    steps[id] = m.agent->steps();
+    total += m.agent->steps();
+    bytes[id] = m.link->stats().bytes_sent;
+    calls[id] = m.reasoner->stats().calls;
+    reasoning[id] = std::round(m.reasoner->stats().latency_total_s * 10) / 10;
+    const auto& s = m.agent->cycle_times().samples_ms;
+    cycle.insert(cycle.end(), s.begin(), s.end());
+  }
+  r["steps"] = steps;
+  r["total_steps"] = total;
+  auto targets = [](const std::vector<sim::ScoredTarget>& v, const char* key, bool pos) {
+    json a = json::array();
+    for (const auto& t : v) {
+      json o = {{key, t.target}, {"by", t.by}, {"time_s", std::round(t.time_s * 10) / 10}};
+      if (pos) o["position"] = {std::round(t.position.x * 100) / 100, std::round(t.position.y * 100) / 100};
+      a.push_back(o);
+    }
+    return a;
+  };
+  r["found"] = targets(score.found, "target", true);
+  r["rooms"] = targets(score.rooms, "target", false);
+  r["doors_opened"] = targets(score.doors_opened, "door", false);
+  r["missing"] = score.missing;
+  r["failure_stage"] = score.failure_stage ? json(*score.failure_stage) : json();
+  r["bytes_sent"] = bytes;
+  r["vlm_calls"] = calls;
+  r["reasoning_time_s"] = reasoning;
+  std::sort(cycle.begin(), cycle.end());
+  auto pct = [&](double q) { return cycle.empty() ? 0.0 : cycle[std::min(cycle.size() - 1, static_cast<size_t>(q * cycle.size()))]; };
+  r["decision_cycle_ms"] = {{"p50", std::round(pct(0.5) * 100) / 100}, {"p99", std::round(pct(0.99) * 100) / 100},
+                            {"samples", cycle.size()}};
+  r["sim_time_s"] = std::round(world.time_s() * 10) / 10;
+  r["wall_time_s"] = std::round(wall * 100) / 100;
+  r["speedup"] = std::round(world.time_s() / std::max(1e-9, wall) * 10) / 10;
+  r["collisions"] = world.stats().collisions;
+  r["timeline"] = tl.events;
+
+  if (gif) gif->close();
+  if (write) {
+    std::ofstream(fs::path(opt.out_dir) / "report.json") << r.dump(2) << "\n";
+    std::ofstream(fs::path(opt.out_dir) / "report.md") << report_markdown(r);
+    if (topdown) {
+      hal::Image f = topdown->render_bodies();
+      std::map<int, std::vector<hal::Vec2>> tracks;
+      for (auto& m : team) tracks[m.robot->config().id] = m.track;
+      topdown->overlay_tracks(f, tracks);
+      onboard::write_png((fs::path(opt.out_dir) / "tracks.png").string(), f);
+      for (auto& m : team)
+        onboard::write_png((fs::path(opt.out_dir) / fmt::format("minimap_final_robot{}.png", m.robot->config().id)).string(),
+                           m.agent->render_minimap());
+    }
+  }
+  return r;
+}
+
+std::string report_markdown(const Report& r) {
+  std::string s = fmt::format("# Mission report: {} (seed {}, policy {}, reasoner {})\n\n", r.value("scenario", ""),
+                              r.value("seed", 0), r.value("policy", ""), r.value("reasoner", ""));
+  s += fmt::format("Instruction: \"{}\"\n\n", r.value("instruction", ""));
+  s += fmt::format("| metric | value |\n|---|---|\n| success | {} |\n", r["success"].get<bool>() ? "yes" : "no");
+  s += fmt::format("| completion time (sim s) | {} |\n", r["completion_time_s"].is_null() ? "-" : r["completion_time_s"].dump());
+  for (const auto& [id, n] : r["steps"].items()) s += fmt::format("| SN{} | {} |\n", id, n.get<int>());
+  s += fmt::format("| total steps | {} |\n", r["total_steps"].get<int>());
+  s += fmt::format("| failure stage | {} |\n", r["failure_stage"].is_null() ? "-" : r["failure_stage"].get<std::string>());
+  s += fmt::format("| wall time (s) | {} ({}x real time) |\n\n", r["wall_time_s"].dump(), r["speedup"].dump());
+  s += "## Targets\n\n";
+  for (const auto& f : r["found"]) s += fmt::format("- object `{}` found by robot {} at {} s\n", f["target"].get<std::string>(), f["by"].get<int>(), f["time_s"].dump());
+  for (const auto& f : r["rooms"]) s += fmt::format("- room `{}` found by robot {} at {} s\n", f["target"].get<std::string>(), f["by"].get<int>(), f["time_s"].dump());
+  for (const auto& f : r["doors_opened"]) s += fmt::format("- door `{}` opened by robot {} at {} s\n", f["door"].get<std::string>(), f["by"].get<int>(), f["time_s"].dump());
+  for (const auto& m : r["missing"]) s += fmt::format("- MISSING: `{}`\n", m.get<std::string>());
+  s += "\n## Timeline\n\n| t (s) | robot | event | detail |\n|---|---|---|---|\n";
+  for (const auto& e : r["timeline"]) {
+    const std::string ev = e["event"].get<std::string>();
+    if (ev == "decision" && e["detail"] == "explore") continue;  // keep the table to what matters
+    s += fmt::format("| {} | {} | {} | {} |\n", e["t"].dump(), e["robot"].get<int>(), ev, e["detail"].get<std::string>());
+  }
+  s += "\nPictures: `tracks.png`, `animation.gif`, `minimaps/robot<id>_step<NNN>.png`.\n";
+  return s;
+}
+
+}  // namespace dvlc::tools
