@@ -66,7 +66,7 @@ bool DoorModel::observe_end_effector(int robot, const Vec3& ee) {
     }
     return false;
   }
-  const Grasp g = it->second;
+  Grasp& g = it->second;
   const Vec3 h = handle_point(g.side);
   const double along = (ee.x - h.x) * u_.x + (ee.y - h.y) * u_.y;
   const double lateral = std::hypot(along, ee.z - h.z);
@@ -75,9 +75,11 @@ bool DoorModel::observe_end_effector(int robot, const Vec3& ee) {
     grasps_.erase(it);
     return false;
   }
-  if (off >= g.start_distance + params_.pull_distance) {
+  g.closest = std::min(g.closest, off);
+  if (off >= g.closest + params_.pull_distance) {
+    const int side = g.side;
     grasps_.clear();
-    open(g.side);
+    open(side);
     return true;
   }
   return false;

@@ -12,14 +12,17 @@
 //     the latch end along the door, at `handle_height`, `handle_offset` off
 //     the door plane.
 //  2. Grasp: an end effector that comes within `grasp_radius` of a handle
-//     point engages the door on that side; its distance from the door plane at
-//     that moment is remembered.
+//     point engages the door on that side; its closest approach to the door
+//     plane while engaged is remembered.
 //  3. Release: while engaged, moving the end effector more than
 //     `grasp_radius` from the handle within the door plane (along the door or
 //     up/down), or to the other side of the plane, releases it.
-//  4. Open: while engaged, pulling the end effector `pull_distance` further
-//     away from the door plane (on the engaged side) opens the door towards
-//     that side. Nothing else opens a door (except a scripted open()).
+//  4. Open: while engaged, pulling the end effector `pull_distance` away from
+//     the door plane (on the engaged side), measured from that closest
+//     approach, opens the door towards that side. The pull must stay near the
+//     handle (rule 3), so a straight Cartesian pull works and a wide
+//     joint-space swing may release the handle. Nothing else opens a door
+//     (except a scripted open()).
 #include <map>
 
 #include "sim_hal/world/obstacle_map.hpp"
@@ -81,7 +84,7 @@ class DoorModel {
  private:
   struct Grasp {
     int side = 0;
-    double start_distance = 0;
+    double closest = 0;  // smallest distance from the plane while engaged
   };
   std::string id_;
   int index_ = 0;
