@@ -38,4 +38,25 @@ add_library(dvlc_pcl INTERFACE)
 target_include_directories(dvlc_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
 target_link_libraries(dvlc_pcl INTERFACE ${PCL_COMMON_LIBRARIES} ${PCL_FILTERS_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_SEARCH_LIBRARIES})
 target_compile_definitions(dvlc_pcl INTERFACE ${PCL_DEFINITIONS})
-find_package(CycloneDDS QUIET)
+# Cyclone DDS (Debian: cyclonedds-dev, cyclonedds-tools): the C API for the
+# team link and idlc for its IDL types (IDL -> C through dvlc_idl_c below).
+find_package(CycloneDDS REQUIRED)
+find_program(DVLC_IDLC idlc REQUIRED DOC "Cyclone DDS IDL compiler (package cyclonedds-tools)")
+# dvlc_idl_c(NAME <static lib> IDL <file.idl>): runs idlc into the binary dir
+# and builds the generated C as a static library linked to CycloneDDS::ddsc.
+function(dvlc_idl_c)
+  cmake_parse_arguments(A "" "NAME;IDL" "" ${ARGN})
+  get_filename_component(_idl ${A_IDL} ABSOLUTE)
+  get_filename_component(_base ${_idl} NAME_WE)
+  set(_out ${CMAKE_CURRENT_BINARY_DIR}/idl)
+  add_custom_command(
+    OUTPUT ${_out}/${_base}.c ${_out}/${_base}.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${_out}
+    COMMAND ${DVLC_IDLC} -o ${_out} ${_idl}
+    DEPENDS ${_idl}
+    COMMENT "idlc ${_base}.idl"
+    VERBATIM)
+  add_library(${A_NAME} STATIC ${_out}/${_base}.c)
+  target_include_directories(${A_NAME} SYSTEM PUBLIC ${_out})
+  target_link_libraries(${A_NAME} PUBLIC CycloneDDS::ddsc)
+endfunction()
