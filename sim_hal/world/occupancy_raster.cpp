@@ -148,26 +148,30 @@ std::optional<double> OccupancyRaster::shortest_path_length(Vec2 from, Vec2 to, 
     const double dx = std::abs(c.i - goal.i), dy = std::abs(c.j - goal.j);
     return r * (std::max(dx, dy) + (kSqrt2 - 1) * std::min(dx, dy));
   };
-  std::vector<float> dist(fixed_.size(), kInf);
-  using Item = std::pair<double, size_t>;  // f, index
+  std::vector<double> dist(fixed_.size(), std::numeric_limits<double>::infinity());
+  struct Item {
+    double f, g;
+    size_t k;
+    bool operator>(const Item& o) const { return f > o.f; }
+  };
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   dist[idx(s->first)] = 0;
-  open.push({h(s->first), idx(s->first)});
+  open.push({h(s->first), 0, idx(s->first)});
+  const size_t goal_k = idx(goal);
   while (!open.empty()) {
-    const auto [f, k] = open.top();
+    const Item it = open.top();
     open.pop();
-    const Cell c{static_cast<int>(k % w_), static_cast<int>(k / w_)};
-    const double dc = dist[k];
-    if (f > dc + h(c) + 1e-6) continue;  // stale entry
-    if (c == goal) return dc + s->second + g->second;
+    if (it.g > dist[it.k]) continue;  // stale entry
+    if (it.k == goal_k) return it.g + s->second + g->second;
+    const Cell c{static_cast<int>(it.k % w_), static_cast<int>(it.k / w_)};
     for (int n = 0; n < 8; ++n) {
       const Cell m{c.i + kDi[n], c.j + kDj[n]};
       if (!fits(m, radius, doors_open)) continue;
-      const double nd = dc + (n < 4 ? r : r * kSqrt2);
-      float& dm = dist[idx(m)];
-      if (nd + 1e-9 < dm) {
-        dm = static_cast<float>(nd);
-        open.push({nd + h(m), idx(m)});
+      const double nd = it.g + (n < 4 ? r : r * kSqrt2);
+      const size_t mk = idx(m);
+      if (nd < dist[mk]) {
+        dist[mk] = nd;
+        open.push({nd + h(m), nd, mk});
       }
     }
   }
