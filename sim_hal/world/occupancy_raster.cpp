@@ -80,9 +80,12 @@ void OccupancyRaster::stamp_segment(Vec2 a, Vec2 b, double half, std::vector<flo
   const int j1 = std::min(h_ - 1, static_cast<int>(std::floor((std::max(a.y, b.y) + reach) / r)));
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
-      const double d = std::max(0.0, point_segment_distance({(i + 0.5) * r, (j + 0.5) * r}, a, b) - half);
       float& g = grid[static_cast<size_t>(j) * w_ + i];
-      g = std::min(g, static_cast<float>(d));
+      const Vec2 c{(i + 0.5) * r, (j + 0.5) * r};
+      const Vec2 q = closest_point_on_segment(c, a, b);
+      const double dx = c.x - q.x, dy = c.y - q.y, lim = half + g;
+      if (dx * dx + dy * dy >= lim * lim) continue;  // no closer than what is there
+      g = static_cast<float>(std::max(0.0, std::sqrt(dx * dx + dy * dy) - half));
     }
 }
 
@@ -208,6 +211,28 @@ DistanceField OccupancyRaster::distances_from(Vec2 from, double radius, bool doo
     }
   }
   return DistanceField(w_, h_, opt_.resolution, std::move(dist));
+}
+
+DistanceField OccupancyRaster::reachable_from(Vec2 from, double radius, bool doors_open) const {
+  std::vector<float> seen(fixed_.size(), kInf);
+  const auto s = snap(from, radius, doors_open);
+  if (!s) return DistanceField(w_, h_, opt_.resolution, std::move(seen));
+  std::vector<size_t> stack{idx(s->first)};
+  seen[stack.back()] = 0;
+  while (!stack.empty()) {
+    const size_t k = stack.back();
+    stack.pop_back();
+    const int ci = static_cast<int>(k % w_), cj = static_cast<int>(k / w_);
+    for (int n = 0; n < 8; ++n) {
+      const Cell m{ci + kDi[n], cj + kDj[n]};
+      if (!in_bounds(m)) continue;
+      const size_t mk = idx(m);
+      if (seen[mk] == 0 || !fits(m, radius, doors_open)) continue;
+      seen[mk] = 0;
+      stack.push_back(mk);
+    }
+  }
+  return DistanceField(w_, h_, opt_.resolution, std::move(seen));
 }
 
 size_t OccupancyRaster::free_count(double radius, bool doors_open) const {

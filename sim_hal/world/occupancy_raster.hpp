@@ -73,6 +73,8 @@ class OccupancyRaster {
   std::optional<double> shortest_path_length(Vec2 from, Vec2 to, double radius, bool doors_open) const;
   // Dijkstra from one point to everywhere.
   DistanceField distances_from(Vec2 from, double radius, bool doors_open) const;
+  // Flood fill: 0 where the disc can get from `from`, +inf elsewhere.
+  DistanceField reachable_from(Vec2 from, double radius, bool doors_open) const;
   // Number of cells a disc of `radius` fits at.
   size_t free_count(double radius, bool doors_open) const;
 

@@ -72,3 +72,12 @@ TEST(OccupancyRaster, DistanceFieldReachesEveryCellOfAConnectedMap) {
   EXPECT_LT(g.reached_count(), r.free_count(0.3, false));
   EXPECT_NEAR(f.nearest_to(Vec2{8, 2}, 0.1), f.at(Vec2{8, 2}), 0.2);
 }
+
+TEST(OccupancyRaster, FloodFillMatchesDijkstraReach) {
+  const OccupancyRaster r(two_rooms(DoorState::Closed));
+  for (bool open : {false, true}) {
+    const auto a = r.distances_from({1, 1}, 0.3, open);
+    const auto b = r.reachable_from({1, 1}, 0.3, open);
+    EXPECT_EQ(a.reached_count(), b.reached_count());
+  }
+}
