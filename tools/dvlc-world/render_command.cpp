@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "onboard/reasoning/image_codec.hpp"
 #include "sim_hal/sensors/camera_sim.hpp"
@@ -23,6 +24,7 @@ struct RenderArgs {
   std::string scenario;
   std::string out;
   std::string team;
+  std::vector<double> view;  // x, y, yaw[, height]: extra views from a free pose
   int width = 320, height = 240;
 };
 
@@ -73,6 +75,14 @@ int run_render(const RenderArgs& a) {
                                   r.y, r.yaw)
                           .c_str());
   }
+  if (a.view.size() >= 3) {
+    const hal::Pose eye{a.view[0], a.view[1], a.view.size() >= 4 ? a.view[3] : 1.0, a.view[2]};
+    for (const auto& info : sim::CameraSim::standard_rig(0.0, a.width, a.height)) {
+      hal::Image img;
+      cam.render(eye, info, img, nullptr);
+      if (!save(fmt::format("view_{}.png", info.name), img)) return 2;
+    }
+  }
   std::printf("%s", fmt::format("wrote {} images of {} to {}\n", written, *path, a.out).c_str());
   return 0;
 }
@@ -84,6 +94,9 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--scenario", args->scenario, "scenario name (home) or file")->required();
   cmd->add_option("--out", args->out, "output folder")->required();
   cmd->add_option("--team", args->team, "team file for robot types (default: config/team.yaml)");
+  cmd->add_option("--view", args->view, "also render the four cameras at X,Y,YAW[,HEIGHT] (view_<camera>.png)")
+      ->delimiter(',')
+      ->expected(3, 4);
   cmd->add_option("--width", args->width, "camera image width")->check(CLI::Range(16, 4096));
   cmd->add_option("--height", args->height, "camera image height")->check(CLI::Range(16, 4096));
   cmd->callback([args, &exit_code] { exit_code = run_render(*args); });
