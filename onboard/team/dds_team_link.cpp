@@ -164,8 +164,15 @@ bool DdsTeamLink::setup(std::string* error) {
       dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
     dds_qset_durability(qos, q.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
     dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, q.writer_depth);
+    // Cyclone keeps transient-local history for late joiners at the
+    // durability-service depth (default 1), so it must match the writer's.
+    if (q.transient_local)
+      dds_qset_durability_service(qos, 0, DDS_HISTORY_KEEP_LAST, q.writer_depth, DDS_LENGTH_UNLIMITED,
+                                  DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
     dds_qset_liveliness(qos, DDS_LIVELINESS_AUTOMATIC, lease);
-    dds_qset_writer_data_lifecycle(qos, true);
+    // Presence is not auto-disposed: a lost writer then leaves its instance
+    // NOT_ALIVE_NO_WRITERS (Lost) while the destructor disposes it (Left).
+    dds_qset_writer_data_lifecycle(qos, static_cast<TeamTopic>(i) != TeamTopic::Presence);
     writers_[i] = dds_create_writer(participant_, topics_[i], qos, nullptr);
     dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, q.reader_depth);
     dds_qset_liveliness(qos, DDS_LIVELINESS_AUTOMATIC, DDS_INFINITY);
@@ -180,6 +187,12 @@ bool DdsTeamLink::setup(std::string* error) {
 }
 
 DdsTeamLink::~DdsTeamLink() {
+  if (writers_[idx(TeamTopic::Presence)] > 0) {
+    dvlc_team_Packet p{};
+    p.sender = cfg_.self_id;
+    p.kind = kPresenceKind;
+    dds_dispose(writers_[idx(TeamTopic::Presence)], &p);  // teammates see Left, not Lost
+  }
   if (participant_ > 0) dds_delete(participant_);
   if (holds_domain_) {
     auto& reg = registry();
@@ -328,6 +341,12 @@ std::vector<int> DdsTeamLink::lost_teammates() const { return {gone_.begin(), go
 int DdsTeamLink::matched_writers(TeamTopic t) const {
   dds_subscription_matched_status_t st{};
   if (dds_get_subscription_matched_status(readers_[idx(t)], &st) != DDS_RETCODE_OK) return 0;
+  return static_cast<int>(st.current_count);
+}
+
+int DdsTeamLink::matched_readers(TeamTopic t) const {
+  dds_publication_matched_status_t st{};
+  if (dds_get_publication_matched_status(writers_[idx(t)], &st) != DDS_RETCODE_OK) return 0;
   return static_cast<int>(st.current_count);
 }
 

@@ -20,6 +20,10 @@
 // | dvlc_state       | RobotStateMsg                    | best-effort | volatile        | keep-last 1/1   |
 // | dvlc_presence    | (link internal, kind 255)        | reliable    | transient-local | keep-last 1/1   |
 //
+// Reliable keep-last means: every sample arrives unless the writer has
+// published `depth` newer ones of its own on that topic before the reader
+// acknowledged it (far above the event-driven rates: a map delta and a scene
+// per exploration step, a few discoveries per minute).
 // All writers: liveliness AUTOMATIC with lease `liveliness_lease` (1 s),
 // reliable max_blocking_time `max_blocking` (keep-last writers never wait for
 // slow readers), autodispose on clean shutdown. Readers ignore their own
@@ -116,8 +120,10 @@ class DdsTeamLink final : public TeamLink {
   std::vector<int> live_teammates() const;  // seen and alive now
   std::vector<int> lost_teammates() const;  // seen once, lost or left since
   bool is_alive(int robot) const { return alive_.count(robot) > 0; }
-  // Teammates' writers currently matched by this link's reader of `t`.
+  // Teammates' writers currently matched by this link's reader of `t`, and
+  // teammates' readers matched by its writer (discovery done both ways).
   int matched_writers(TeamTopic t) const;
+  int matched_readers(TeamTopic t) const;
 
   const DdsLinkStats& dds_stats() const { return dds_stats_; }
   const DdsTeamLinkConfig& config() const { return cfg_; }

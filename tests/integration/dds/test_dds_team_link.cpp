@@ -1,0 +1,223 @@
+// DdsTeamLinks in one process over real Cyclone DDS on loopback
+// (config/cyclonedds.xml), one domain id per test so that tests run in
+// parallel without cross-talk.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+
+#include "dds_test_util.hpp"
+#include "onboard/team/lossy_team_link.hpp"
+
+namespace dvlc::onboard {
+namespace {
+
+using namespace std::chrono_literals;
+using ddstest::drain;
+using ddstest::loopback_config;
+using ddstest::open_link;
+using ddstest::wait_until;
+
+ddstest::TestClock g_clock;
+
+std::vector<std::unique_ptr<DdsTeamLink>> open_team(int domain, std::vector<int> ids) {
+  std::vector<std::unique_ptr<DdsTeamLink>> links;
+  for (int id : ids) links.push_back(open_link(loopback_config(domain, id, ids), g_clock));
+  std::vector<DdsTeamLink*> raw;
+  for (auto& l : links) raw.push_back(l.get());
+  EXPECT_TRUE(wait_until([&] { return ddstest::all_discovered(raw); }, 10s)) << links[0]->status();
+  return links;
+}
+
+// Receives on `link` until `n` messages arrived or `timeout`.
+std::vector<Envelope> receive_n(TeamLink& link, size_t n, std::chrono::milliseconds timeout) {
+  std::vector<Envelope> got;
+  wait_until(
+      [&] {
+        for (auto& e : drain(link)) got.push_back(std::move(e));
+        return got.size() >= n;
+      },
+      timeout);
+  return got;
+}
+
+TEST(DdsTeamLink, OpenFailsWithAMessageOnAMissingConfigFile) {
+  auto c = loopback_config(71, 0, {0, 1});
+  c.cyclone_config = "/nonexistent/cyclonedds.xml";
+  std::string err;
+  EXPECT_EQ(DdsTeamLink::open(c, g_clock, &err), nullptr);
+  EXPECT_NE(err.find("/nonexistent/cyclonedds.xml"), std::string::npos) << err;
+}
+
+TEST(DdsTeamLink, EveryMessageKindArrivesEqualAtEveryTeammate) {
+  auto links = open_team(71, {0, 1, 2});
+  const auto sent0 = ddstest::one_of_each(0);
+  const auto sent1 = ddstest::one_of_each(1);
+  for (const auto& m : sent0) links[0]->publish(m);
+  for (const auto& m : sent1) links[1]->publish(m);
+  for (int r = 0; r < 3; ++r) {
+    const size_t expect = r == 2 ? 28 : 14;
+    auto got = receive_n(*links[r], expect, 5s);
+    ASSERT_EQ(got.size(), expect) << links[r]->status();
+    std::map<int, std::vector<const Envelope*>> by_sender;
+    for (const auto& e : got) by_sender[e.sender].push_back(&e);
+    EXPECT_EQ(by_sender.count(r), 0u) << "own messages are filtered out";
+    for (auto& [sender, envs] : by_sender) {
+      const auto& sent = sender == 0 ? sent0 : sent1;
+      ASSERT_EQ(envs.size(), sent.size());
+      std::vector<bool> matched(sent.size(), false);
+      for (const Envelope* e : envs) {
+        const size_t k = e->body.index();
+        ASSERT_LT(k, sent.size());
+        EXPECT_FALSE(matched[k]) << "duplicate kind " << message_kind(e->body);
+        matched[k] = true;
+        EXPECT_TRUE(ddstest::same_message(e->body, sent[k])) << message_kind(e->body);
+        EXPECT_EQ(e->wire_bytes, kPacketOverhead + encoded_size(sent[k]));
+        EXPECT_GT(e->seq, 0u);
+        EXPECT_GT(e->sent.count(), 0);
+      }
+    }
+  }
+  EXPECT_EQ(links[0]->stats().sent, 14u);
+  EXPECT_EQ(links[0]->stats().rejected, 0u);
+  EXPECT_EQ(links[2]->stats().received, 28u);
+  std::printf("%s", links[2]->status().c_str());
+}
+
+TEST(DdsTeamLink, LateJoinerCatchesUpOnTransientLocalTopics) {
+  ddstest::TestClock clock;
+  auto early = open_link(loopback_config(72, 0, {0, 1}), clock);
+  const auto all = ddstest::one_of_each(0);
+  for (const auto& m : all) early->publish(m);
+  auto late = open_link(loopback_config(72, 1, {0, 1}), clock);
+  std::map<std::string, int> kinds;
+  wait_until(
+      [&] {
+        for (auto& e : drain(*late)) ++kinds[message_kind(e.body)];
+        return kinds.size() >= 11;
+      },
+      5s);
+  // Reliable + transient-local: mission, allocation, assistance, goal, statements.
+  for (const auto& m : all) {
+    const TeamTopic t = topic_of(m);
+    const bool durable = t == TeamTopic::Mission || t == TeamTopic::Allocation || t == TeamTopic::Assistance ||
+                         t == TeamTopic::Goal || t == TeamTopic::Statements;
+    EXPECT_EQ(kinds.count(message_kind(m)), durable ? 1u : 0u) << message_kind(m) << " on " << topic_name(t);
+  }
+  EXPECT_TRUE(late->is_alive(0));
+}
+
+TEST(DdsTeamLink, PublishingNeverBlocksOnAReaderThatDoesNotTake) {
+  auto links = open_team(73, {0, 1});
+  RobotStateMsg st;
+  st.mode = "explore";
+  MapDeltaMsg md = std::get<MapDeltaMsg>(ddstest::one_of_each()[5]);
+  std::chrono::nanoseconds worst{0};
+  const auto start = std::chrono::steady_clock::now();
+  constexpr int kN = 2000;
+  for (int i = 0; i < kN; ++i) {
+    st.steps = i;
+    const auto t0 = std::chrono::steady_clock::now();
+    links[0]->publish(st);
+    if (i % 4 == 0) links[0]->publish(md);  // reliable keep-last: no waiting either
+    worst = std::max(worst, std::chrono::steady_clock::now() - t0);
+  }
+  const double total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::printf("%d state + %d map publishes: %.1f ms total, worst %.3f ms\n", kN, kN / 4, total_ms,
+              std::chrono::duration<double, std::milli>(worst).count());
+  EXPECT_LT(total_ms, 2000.0);
+  EXPECT_LT(worst, std::chrono::milliseconds(100));
+  EXPECT_EQ(links[0]->dds_stats().write_errors, 0u);
+  // Keep-last 1 at the reader: only the latest state is left to take.
+  std::this_thread::sleep_for(200ms);
+  int states = 0, last_steps = -1;
+  for (auto& e : drain(*links[1]))
+    if (auto* s = std::get_if<RobotStateMsg>(&e.body)) {
+      ++states;
+      last_steps = s->steps;
+    }
+  EXPECT_EQ(states, 1);
+  EXPECT_EQ(last_steps, kN - 1);
+}
+
+TEST(DdsTeamLink, ByteCountersAgreeBetweenSenderAndReceivers) {
+  auto links = open_team(74, {0, 1, 2});
+  size_t expected_sent[3] = {0, 0, 0};
+  for (int s = 0; s < 3; ++s) {
+    for (const auto& m : ddstest::one_of_each(s)) {
+      if (topic_of(m) == TeamTopic::State) continue;  // best-effort: counted, but may be overwritten
+      links[s]->publish(m);
+      expected_sent[s] += kPacketOverhead + encoded_size(m);
+    }
+  }
+  for (int r = 0; r < 3; ++r) ASSERT_EQ(receive_n(*links[r], 26, 5s).size(), 26u) << links[r]->status();
+  for (int s = 0; s < 3; ++s) {
+    EXPECT_EQ(links[s]->stats().bytes_sent, expected_sent[s]);
+    uint64_t by_kind = 0;
+    for (auto& [k, b] : links[s]->stats().bytes_sent_by_kind) by_kind += b;
+    EXPECT_EQ(by_kind, expected_sent[s]);
+    for (int r = 0; r < 3; ++r) {
+      if (r == s) continue;
+      EXPECT_EQ(links[r]->dds_stats().bytes_received_by_robot.at(s), expected_sent[s]) << s << " -> " << r;
+    }
+    for (size_t t = 0; t + 1 < kTeamTopicCount; ++t) {
+      uint64_t received = 0;
+      for (int r = 0; r < 3; ++r) received += links[r]->dds_stats().by_topic[t].bytes_received;
+      uint64_t sent = 0;
+      for (int q = 0; q < 3; ++q) sent += links[q]->dds_stats().by_topic[t].bytes_sent;
+      EXPECT_EQ(received, 2 * sent) << topic_name(static_cast<TeamTopic>(t));
+    }
+  }
+  std::printf("%s", links[0]->status().c_str());
+}
+
+TEST(DdsTeamLink, LossyWrapperDropsAboutTheConfiguredRate) {
+  auto links = open_team(75, {0, 1});
+  LossyTeamLink lossy(*links[0], 0.2, 7);
+  size_t got = 0;
+  constexpr int kN = 1000;
+  for (int i = 0; i < kN; ++i) {
+    lossy.publish(DiscoveryMsg{"step " + std::to_string(i), "", false, {0, 0}});
+    if (i % 50 == 49) got += drain(*links[1]).size();  // keep the reader's history from filling
+  }
+  const size_t expect = kN - lossy.injected_drops();
+  wait_until(
+      [&] {
+        got += drain(*links[1]).size();
+        return got >= expect;
+      },
+      5s);
+  std::printf("%s; delivered %zu\n", lossy.status().c_str(), got);
+  EXPECT_EQ(got, expect);
+  EXPECT_NEAR(static_cast<double>(lossy.injected_drops()) / kN, 0.2, 0.04);
+  EXPECT_EQ(lossy.stats().dropped, lossy.injected_drops());
+  LossyTeamLink none(*links[0], 0.0, 7);
+  for (int i = 0; i < 10; ++i) none.publish(GoalMsg{});
+  EXPECT_EQ(none.injected_drops(), 0u);
+}
+
+TEST(LossyTeamLink, SameSeedSameDrops) {
+  struct Null final : TeamLink {
+    LinkStats s;
+    int self_id() const override { return 3; }
+    void publish(const TeamMessage&) override { ++s.sent; }
+    std::optional<Envelope> receive() override { return std::nullopt; }
+    const LinkStats& stats() const override { return s; }
+  } a, b;
+  LossyTeamLink la(a, 0.3, 99), lb(b, 0.3, 99);
+  la.set_filter([](const TeamMessage& m) { return !std::holds_alternative<MissionMsg>(m); });
+  lb.set_filter([](const TeamMessage& m) { return !std::holds_alternative<MissionMsg>(m); });
+  for (int i = 0; i < 500; ++i) {
+    la.publish(GoalMsg{});
+    lb.publish(GoalMsg{});
+    la.publish(MissionMsg{});
+    lb.publish(MissionMsg{});
+  }
+  EXPECT_EQ(a.s.sent, b.s.sent);
+  EXPECT_EQ(la.injected_drops(), lb.injected_drops());
+  EXPECT_GE(a.s.sent, 500u);  // missions are never dropped
+  EXPECT_NEAR(static_cast<double>(la.injected_drops()) / 500.0, 0.3, 0.06);
+}
+
+}  // namespace
+}  // namespace dvlc::onboard
