@@ -78,6 +78,8 @@ class DoorModel {
   bool engaged(int robot) const;
   // Starts the swing towards `side` (no-op unless closed).
   void open(int side);
+  // The side an already open door's leaf stands on (set up only).
+  void set_swing_side(int side) { side_ = side >= 0 ? 1 : -1; }
   // Advances the swing; true when the leaf moved.
   bool step(double dt);
 

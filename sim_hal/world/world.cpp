@@ -1,5 +1,6 @@
 #include "sim_hal/world/world.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -36,7 +37,53 @@ bool point_in_polygon(Vec2 p, const std::vector<Vec2>& poly) {
 World::World(Scenario scenario, WorldOptions options) : scenario_(std::move(scenario)), options_(options) {
   for (size_t i = 0; i < scenario_.doors.size(); ++i)
     doors_.emplace_back(scenario_.doors[i], static_cast<int>(i), options_.door);
+  place_open_leaves();
   build_obstacles();
+}
+
+// A door open in the scenario stands open on the side where its leaf is
+// clear of walls and objects, into a room rather than a corridor when both are.
+void World::place_open_leaves() {
+  ObstacleMap probe;
+  for (const auto& w : scenario_.walls)
+    for (size_t i = 0; i + 1 < w.points.size(); ++i) {
+      Primitive p;
+      p.box = Box2::around_segment(w.points[i], w.points[i + 1], kWallThickness / 2);
+      p.z1 = static_cast<float>(kWallHeight);
+      probe.add(p);
+    }
+  for (const auto& o : scenario_.objects) {
+    Primitive p;
+    p.kind = kPrimObject;
+    p.box = Box2::from_centre(o.position, o.yaw, o.size.x, o.size.y);
+    p.z1 = static_cast<float>(kWallHeight);
+    probe.add(p);
+  }
+  probe.finalize();
+  auto is_corridor = [](const Room* r) {
+    if (!r) return false;
+    std::string t = r->type;
+    for (auto& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return t.find("corridor") != std::string::npos || t.find("hall") != std::string::npos;
+  };
+  for (auto& d : doors_) {
+    if (d.phase() != DoorPhase::Open) continue;
+    int best = 1;
+    double best_cost = 1e9;
+    for (int side : {1, -1}) {
+      double cost = 0;
+      const Vec2 a = d.hinge(), n{d.normal().x * side, d.normal().y * side};
+      for (double s = 0.15; s <= d.width(); s += 0.1)
+        if (probe.first_overlap({a.x + n.x * s, a.y + n.y * s}, 0.03, 0, 2, kMaskSolid)) cost += 10;
+      const Vec2 mid{(d.hinge().x + d.latch().x) / 2 + n.x * 0.5, (d.hinge().y + d.latch().y) / 2 + n.y * 0.5};
+      if (is_corridor(room_at(mid))) cost += 1;
+      if (cost < best_cost) {
+        best_cost = cost;
+        best = side;
+      }
+    }
+    d.set_swing_side(best);
+  }
 }
 
 void World::build_obstacles() {

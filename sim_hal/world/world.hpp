@@ -92,6 +92,7 @@ class World {
 
  private:
   void build_obstacles();
+  void place_open_leaves();
 
   Scenario scenario_;
   WorldOptions options_;
