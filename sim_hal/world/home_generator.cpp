@@ -29,8 +29,8 @@ constexpr double kMinRoom = 3.0;
 void split_rect(GeneratorRng& rng, const RectRoom& r, std::vector<Split>& splits, std::vector<RectRoom>& leaves) {
   const double area = r.w() * r.h();
   const bool can_v = r.w() >= 2 * kMinRoom, can_h = r.h() >= 2 * kMinRoom;
-  const bool small = std::max(r.w(), r.h()) <= 6.5 && area <= 36;
-  if ((!can_v && !can_h) || area <= 16 || (small && rng.chance(0.75))) {
+  const bool small = std::max(r.w(), r.h()) <= 9 && area <= 60;
+  if ((!can_v && !can_h) || area <= 28 || (small && rng.chance(0.8))) {
     leaves.push_back(r);
     return;
   }
