@@ -28,9 +28,11 @@ function(dvlc_test)
   endif()
   add_executable(${A_NAME} ${A_SOURCES})
   target_link_libraries(${A_NAME} PRIVATE ${A_DEPS} GTest::gtest GTest::gtest_main GTest::gmock Threads::Threads)
+  # Several labels: keep the list one property value.
+  string(REPLACE ";" "\\;" _labels "${A_LABELS}")
   gtest_discover_tests(${A_NAME}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${A_LABELS}" TIMEOUT ${A_TIMEOUT}
+    PROPERTIES LABELS "${_labels}" TIMEOUT ${A_TIMEOUT}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -162,6 +162,8 @@ class Agent {
   TaskHistory history_;
   RoomSegmentation rooms_;
   std::map<int, std::string> room_types_;
+  RoomClassificationRequest classified_;
+  RoomSegmentation classified_rooms_;  // the segmentation those areas came from  // the areas last offered for classification
   std::vector<PlacedDescription> scenes_;
   std::vector<std::string> seen_objects_;  // labels in own recent summaries
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "onboard/agent/agent.hpp"
 #include "onboard/agent/assist_job.hpp"
@@ -198,7 +199,10 @@ void Agent::go_explore(const Candidate& c) {
   goal_started_s_ = now_s();
   link_.publish(GoalMsg{true, c.position});
   set_mode(Mode::Explore);
-  count_step("explore");
+  char buf[96];
+  std::snprintf(buf, sizeof(buf), "explore %s(%.1f, %.1f)", c.semantic ? (c.label + " ").c_str() : "", c.position.x,
+                c.position.y);
+  count_step(buf);
 }
 
 }  // namespace dvlc::onboard

@@ -219,13 +219,13 @@ void Agent::rooms_tick() {
   }
   (void)t0;
   if (req.areas.empty()) return;
+  classified_ = req;
+  classified_rooms_ = rooms_;
   submit(make_request(cfg_.self.id, req), Pending{PromptType::RoomClassification, "rooms"});
 }
 
 void Agent::on_room_classification(const Json& reply) {
-  RoomClassificationRequest offered;
-  for (const auto& r : rooms_.rooms) offered.areas.push_back({std::to_string(r.id), 0, 0, {}});
-  auto r = parse_room_classification(reply, offered);
+  auto r = parse_room_classification(reply, classified_);
   if (!r.ok()) {
     emit(AgentEventKind::Fallback, "room_classification: " + r.error);
     return;
@@ -235,7 +235,7 @@ void Agent::on_room_classification(const Json& reply) {
   for (const auto& res : r.value->results) {
     const int id = std::atoi(res.id.c_str());
     room_types_[id] = res.area_type;
-    for (auto& room : rooms_.rooms)
+    for (auto& room : classified_rooms_.rooms)
       if (room.id == id) room.area_type = res.area_type;
     ps.explored_rooms.emplace_back(id, res.description + " (" + res.area_type + ")");
   }
@@ -250,13 +250,13 @@ void Agent::on_place_selection(const Json& reply) {
   if (!r.ok() || r.value->action != 1) return;
   const int room = r.value->id;
   const RoomRegion* region = nullptr;
-  for (const auto& rr : rooms_.rooms)
+  for (const auto& rr : classified_rooms_.rooms)
     if (rr.id == room) region = &rr;
   if (!region) return;
   const std::string type = room_types_[room];
   if (type.empty() || type == "Unknown") return;
   const auto here = mapper_->grid().to_cell(pose_.x, pose_.y);
-  if (rooms_.label_at(mapper_->grid(), here) == room) {
+  if (classified_rooms_.label_at(mapper_->grid(), here) == room) {
     set_mode(Mode::Execute);
     record_discovery(type, true, {pose_.x, pose_.y});
     set_mode(job_ ? Mode::Assist : Mode::Explore);
