@@ -31,7 +31,7 @@ constexpr std::array<TopicQos, kTeamTopicCount> kTopicQos = {{
     {"dvlc_allocation", true, true, 32, 64},
     {"dvlc_assistance", true, true, 32, 64},
     {"dvlc_goal", true, true, 1, 4},
-    {"dvlc_statements", true, true, 64, 128},
+    {"dvlc_statements", true, true, 256, 256},
     {"dvlc_map", true, false, 64, 256},
     {"dvlc_candidates", true, false, 4, 8},
     {"dvlc_state", false, false, 1, 1},
@@ -222,7 +222,7 @@ void DdsTeamLink::write_packet(TeamTopic t, uint8_t kind, const std::vector<uint
     dds_stats_.last_error = dds_error(std::string("dds_write ") + topic_name(t), rc);
     return;
   }
-  const uint64_t bytes = kPacketOverhead + payload.size();
+  const uint64_t bytes = packet_wire_size(payload.size());
   auto& c = dds_stats_.by_topic[idx(t)];
   ++c.samples_sent;
   c.bytes_sent += bytes;
@@ -278,13 +278,13 @@ void DdsTeamLink::take_topic(TeamTopic t) {
       if (info.valid_data) {
         auto& c = dds_stats_.by_topic[idx(t)];
         ++c.samples_received;
-        c.bytes_received += kPacketOverhead + p->payload._length;
+        c.bytes_received += packet_wire_size(p->payload._length);
         dds_stats_.last_heard[sender] = now;
       }
       continue;
     }
     if (!info.valid_data) continue;  // instance state change only; presence tracks health
-    const uint32_t wire = kPacketOverhead + p->payload._length;
+    const uint32_t wire = packet_wire_size(p->payload._length);
     auto& c = dds_stats_.by_topic[idx(t)];
     ++c.samples_received;
     c.bytes_received += wire;

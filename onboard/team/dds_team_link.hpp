@@ -14,7 +14,7 @@
 // | dvlc_allocation  | proposal, review, accepted       | reliable    | transient-local | keep-last 32/64 |
 // | dvlc_assistance  | request, accept, done            | reliable    | transient-local | keep-last 32/64 |
 // | dvlc_goal        | GoalMsg (the claimed goal)       | reliable    | transient-local | keep-last 1/4   |
-// | dvlc_statements  | DiscoveryMsg, SceneMsg           | reliable    | transient-local | keep-last 64/128|
+// | dvlc_statements  | DiscoveryMsg, SceneMsg           | reliable    | transient-local | keep-last 256   |
 // | dvlc_map         | MapDeltaMsg (zlib inside)        | reliable    | volatile        | keep-last 64/256|
 // | dvlc_candidates  | CandidatesMsg                    | reliable    | volatile        | keep-last 4/8   |
 // | dvlc_state       | RobotStateMsg                    | best-effort | volatile        | keep-last 1/1   |
@@ -38,7 +38,7 @@
 //
 // No threads: receive() (or poll()) takes from the readers without blocking,
 // from the agent's loop. Byte counts are serialized sample sizes
-// (kPacketOverhead + payload), not RTPS/UDP headers or retransmits.
+// (packet_wire_size(payload)), not RTPS/UDP headers or retransmits.
 #include <array>
 #include <chrono>
 #include <cstdint>
@@ -57,8 +57,12 @@ namespace dvlc::onboard {
 enum class TeamTopic : uint8_t { Mission, Allocation, Assistance, Goal, Statements, Map, Candidates, State, Presence };
 inline constexpr size_t kTeamTopicCount = 9;
 inline constexpr uint8_t kPresenceKind = 255;
-// Serialized Packet size without payload: 4 encapsulation + 28 header bytes.
+// Serialized Packet size without payload: 4 encapsulation + 28 header bytes;
+// Cyclone pads the whole to a multiple of 4.
 inline constexpr uint32_t kPacketOverhead = 32;
+inline constexpr uint32_t packet_wire_size(size_t payload) {
+  return kPacketOverhead + ((static_cast<uint32_t>(payload) + 3u) & ~3u);
+}
 
 const char* topic_name(TeamTopic t);  // "dvlc_mission", ...
 TeamTopic topic_of(const TeamMessage& m);

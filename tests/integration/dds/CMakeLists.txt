@@ -1,18 +1,25 @@
 # The DDS team link against real Cyclone DDS on loopback (config/cyclonedds.xml).
-# Each test uses a domain id of its own (71..79) so that ctest -j cannot mix them.
+# Each test uses a domain id of its own (70..79) so that ctest -j cannot mix them.
 set(_dds_xml DVLC_CYCLONEDDS_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds.xml")
 
 add_executable(dds_teammate dds_teammate.cpp)
 target_link_libraries(dds_teammate PRIVATE dvlc_onboard_team)
 target_compile_definitions(dds_teammate PRIVATE ${_dds_xml})
 
-dvlc_test(NAME test_dds_team_link SOURCES test_dds_team_link.cpp DEPS dvlc_onboard_team LABELS integration TIMEOUT 60)
+dvlc_test(NAME test_dds_team_link SOURCES test_dds_team_link.cpp DEPS dvlc_onboard_team dvlc_team_idl LABELS integration TIMEOUT 60)
 target_compile_definitions(test_dds_team_link PRIVATE ${_dds_xml})
 
 dvlc_test(NAME test_dds_multiprocess SOURCES test_dds_multiprocess.cpp DEPS dvlc_onboard_team
-          LABELS "integration;multiprocess" TIMEOUT 90)
+          LABELS multiprocess TIMEOUT 90)
 target_compile_definitions(test_dds_multiprocess PRIVATE ${_dds_xml} DDS_TEAMMATE_BIN="$<TARGET_FILE:dds_teammate>")
 add_dependencies(test_dds_multiprocess dds_teammate)
+# gtest_discover_tests splits a label list into separate properties, so the
+# second label is set after discovery (keep the names in step with the TESTs).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/dds_multiprocess_labels.cmake
+     "set_tests_properties(DdsMultiprocess.KilledTeammateIsLostWithin3sAndCatchesUpAfterRestart\n"
+     "  DdsMultiprocess.XmitLossinessThinsBestEffortStateButReliableStatementsAllArrive\n"
+     "  PROPERTIES LABELS \"integration;multiprocess\")\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/dds_multiprocess_labels.cmake)
 
 # A synthetic minute of team traffic (three robots), per-topic bytes printed.
 add_executable(dds_traffic_minute dds_traffic_minute.cpp)

@@ -1,6 +1,6 @@
 // A teammate in a process of its own for the multi-process DDS tests.
 //   dds_teammate --domain D --robot R --team 0,1,2 [--extra XML] [--state-hz H]
-//                [--burst K] [--burst-gap-ms G] [--claim] [--report] [--linger-s S]
+//                [--burst K] [--burst-gap-ms G] [--wait-mission] [--claim] [--report] [--linger-s S]
 // Prints (line-buffered): READY once every teammate is discovered; SENT ...
 // after a burst; GOT <kind> <sender> the first time a kind arrives (--report);
 // STATUS ... on SIGTERM. Exits by itself after --linger-s (default 30 s).
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   setvbuf(stdout, nullptr, _IOLBF, 0);
   int domain = 0, robot = 1, burst = 0;
   double state_hz = 10, linger_s = 30, burst_gap_ms = 5;
-  bool claim = false, report = false;
+  bool claim = false, report = false, wait_mission = false;
   std::vector<int> team;
   std::string extra;
   for (int i = 1; i < argc; ++i) {
@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
     else if (a == "--burst-gap-ms") burst_gap_ms = std::atof(next().c_str());
     else if (a == "--claim") claim = true;
     else if (a == "--report") report = true;
+    else if (a == "--wait-mission") wait_mission = true;
     else if (a == "--linger-s") linger_s = std::atof(next().c_str());
     else {
       std::fprintf(stderr, "unknown argument %s\n", a.c_str());
@@ -61,8 +62,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::set<std::string> seen;
+  bool have_mission = false;
   auto pump = [&] {
     while (auto e = link->receive()) {
+      have_mission |= std::holds_alternative<MissionMsg>(e->body);
       const std::string k = message_kind(e->body);
       if (report && seen.insert(k).second) std::printf("GOT %s %d\n", k.c_str(), e->sender);
     }
@@ -79,6 +82,12 @@ int main(int argc, char** argv) {
       10s);
   std::printf(ready ? "READY\n" : "TIMEOUT %s\n", link->status().c_str());
   if (!ready) return 3;
+  // The parent publishes the mission once it has matched this process's
+  // writers too: discovery done both ways before a burst.
+  if (wait_mission && !ddstest::wait_until([&] { pump(); return have_mission; }, 20s)) {
+    std::printf("TIMEOUT waiting for the mission\n");
+    return 3;
+  }
   if (claim) {
     link->publish(GoalMsg{true, {5.0, 5.0}});
     link->publish(AssistAcceptMsg{42, 0});

@@ -187,7 +187,7 @@ TEST(DdsMultiprocess, XmitLossinessThinsBestEffortStateButReliableStatementsAllA
   auto a = open_link(loopback_config(kDomain, 0, {0, 1}), clock);
   auto args = teammate_args(kDomain, 1, "0,1");
   args.insert(args.end(), {"--extra", "<Internal><Test><XmitLossiness>200</XmitLossiness></Test></Internal>",
-                           "--burst", std::to_string(kBurst), "--state-hz", "0.01"});
+                           "--burst", std::to_string(kBurst), "--state-hz", "0.01", "--wait-mission"});
   Child helper(args);
   int states = 0, statements = 0;
   auto pump = [&] {
@@ -204,6 +204,18 @@ TEST(DdsMultiprocess, XmitLossinessThinsBestEffortStateButReliableStatementsAllA
     ready = helper.wait_line("READY", 1ms);
   }
   ASSERT_FALSE(ready.empty()) << helper.log;
+  // Samples written before this side has discovered the writer would be lost
+  // (or only the transient-local depth replayed): start the burst once the
+  // helper's writers are matched here too.
+  ASSERT_TRUE(wait_until(
+      [&] {
+        pump();
+        for (size_t t = 0; t + 1 < kTeamTopicCount; ++t)
+          if (a->matched_writers(static_cast<TeamTopic>(t)) < 1) return false;
+        return true;
+      },
+      20s));
+  a->publish(MissionMsg{"go", 0});
   std::string sent;
   while (sent.empty() && Steady::now() < end) {
     pump();
@@ -211,7 +223,8 @@ TEST(DdsMultiprocess, XmitLossinessThinsBestEffortStateButReliableStatementsAllA
     sent = helper.wait_line("SENT", 0ms);
   }
   ASSERT_FALSE(sent.empty()) << helper.log;
-  ASSERT_TRUE(wait_until([&] { pump(); return statements >= kBurst; }, 10s)) << statements << "\n" << a->status();
+  ASSERT_TRUE(wait_until([&] { pump(); return statements >= kBurst; }, 10s))
+      << statements << " statements\n" << a->status() << helper.log;
   unsigned long long st_n = 0, st_b = 0, be_n = 0, be_b = 0;
   ASSERT_EQ(std::sscanf(sent.c_str(), "SENT statements=%llu/%llu state=%llu/%llu", &st_n, &st_b, &be_n, &be_b), 4);
   const auto& rx = a->dds_stats().by_topic;

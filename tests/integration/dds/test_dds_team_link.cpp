@@ -6,7 +6,11 @@
 #include <cstdio>
 #include <map>
 
+#include <dds/dds.h>
+#include <dds/ddsi/ddsi_serdata.h>
+
 #include "dds_test_util.hpp"
+#include "dvlc_team.h"
 #include "onboard/team/lossy_team_link.hpp"
 
 namespace dvlc::onboard {
@@ -72,7 +76,7 @@ TEST(DdsTeamLink, EveryMessageKindArrivesEqualAtEveryTeammate) {
         EXPECT_FALSE(matched[k]) << "duplicate kind " << message_kind(e->body);
         matched[k] = true;
         EXPECT_TRUE(ddstest::same_message(e->body, sent[k])) << message_kind(e->body);
-        EXPECT_EQ(e->wire_bytes, kPacketOverhead + encoded_size(sent[k]));
+        EXPECT_EQ(e->wire_bytes, packet_wire_size(encoded_size(sent[k])));
         EXPECT_GT(e->seq, 0u);
         EXPECT_GT(e->sent.count(), 0);
       }
@@ -147,7 +151,7 @@ TEST(DdsTeamLink, ByteCountersAgreeBetweenSenderAndReceivers) {
     for (const auto& m : ddstest::one_of_each(s)) {
       if (topic_of(m) == TeamTopic::State) continue;  // best-effort: counted, but may be overwritten
       links[s]->publish(m);
-      expected_sent[s] += kPacketOverhead + encoded_size(m);
+      expected_sent[s] += packet_wire_size(encoded_size(m));
     }
   }
   for (int r = 0; r < 3; ++r) ASSERT_EQ(receive_n(*links[r], 26, 5s).size(), 26u) << links[r]->status();
@@ -169,6 +173,31 @@ TEST(DdsTeamLink, ByteCountersAgreeBetweenSenderAndReceivers) {
     }
   }
   std::printf("%s", links[0]->status().c_str());
+}
+
+// The counted size is Cyclone's own serialized size of the sample.
+TEST(DdsTeamLink, CountedBytesAreTheSerializedSampleSize) {
+  auto link = open_link(loopback_config(70, 5, {}), g_clock);
+  const dds_entity_t pp = dds_create_participant(70, nullptr, nullptr);  // joins the link's domain
+  ASSERT_GT(pp, 0);
+  const dds_entity_t tp = dds_create_topic(pp, &dvlc_team_Packet_desc, topic_name(TeamTopic::Statements), nullptr, nullptr);
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  const dds_entity_t rd = dds_create_reader(pp, tp, q, nullptr);
+  dds_delete_qos(q);
+  ASSERT_GT(rd, 0);
+  ASSERT_TRUE(wait_until([&] { return link->matched_readers(TeamTopic::Statements) >= 1; }, 5s));
+  for (int len = 0; len < 8; ++len) {
+    const DiscoveryMsg m{std::string(static_cast<size_t>(len), 'x'), "", false, {0, 0}};
+    const uint64_t before = link->stats().bytes_sent;
+    link->publish(m);
+    ddsi_serdata* sd[1] = {nullptr};
+    dds_sample_info_t si[1];
+    ASSERT_TRUE(wait_until([&] { return dds_takecdr(rd, sd, 1, si, DDS_ANY_STATE) == 1; }, 2s));
+    EXPECT_EQ(link->stats().bytes_sent - before, ddsi_serdata_size(sd[0])) << "payload " << encoded_size(m);
+    ddsi_serdata_unref(sd[0]);
+  }
+  dds_delete(pp);
 }
 
 TEST(DdsTeamLink, LossyWrapperDropsAboutTheConfiguredRate) {
