@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <random>
 #include <sstream>
 
 #include "dvlc_team.h"
@@ -182,7 +183,14 @@ bool DdsTeamLink::setup(std::string* error) {
     if (writers_[i] < 0) return fail(dds_error(std::string("dds_create_writer ") + q.name, writers_[i]));
     if (readers_[i] < 0) return fail(dds_error(std::string("dds_create_reader ") + q.name, readers_[i]));
   }
-  write_packet(TeamTopic::Presence, kPresenceKind, {}, "presence");
+  // Presence payload: this incarnation's id, so that a robot restarted before
+  // its old writers expired is still reported as Joined again.
+  std::random_device rd;
+  incarnation_ = (static_cast<uint64_t>(rd()) << 32) ^ rd() ^ static_cast<uint64_t>(clock_.now().count()) ^
+                 static_cast<uint64_t>(getpid());
+  std::vector<uint8_t> inc(8);
+  for (int b = 0; b < 8; ++b) inc[static_cast<size_t>(b)] = static_cast<uint8_t>(incarnation_ >> (8 * b));
+  write_packet(TeamTopic::Presence, kPresenceKind, inc, "presence");
   return true;
 }
 
@@ -263,8 +271,14 @@ void DdsTeamLink::take_topic(TeamTopic t) {
       continue;
     }
     if (t == TeamTopic::Presence) {
+      uint64_t inc = 0;
+      if (info.valid_data)
+        for (uint32_t b = 0; b < std::min<uint32_t>(8, p->payload._length); ++b)
+          inc |= static_cast<uint64_t>(p->payload._buffer[b]) << (8 * b);
       if (info.valid_data || info.instance_state == DDS_IST_ALIVE) {
-        if (!alive_.count(sender)) {
+        const bool restarted = info.valid_data && incarnations_.count(sender) && incarnations_[sender] != inc;
+        if (info.valid_data) incarnations_[sender] = inc;
+        if (!alive_.count(sender) || restarted) {
           alive_.insert(sender);
           gone_.erase(sender);
           events_.push_back({TeammateEvent::Kind::Joined, sender, now});

@@ -33,7 +33,8 @@
 // teammate's writers lose liveliness (process killed, cable cut) or its
 // participant lease ends, the presence instance of that robot turns
 // NOT_ALIVE_NO_WRITERS -> TeammateEvent::Lost; a clean shutdown disposes it
-// -> Left; a restarted robot's new presence -> Joined. The agent releases the
+// -> Left; a restarted robot's new presence (new incarnation) -> Joined, even
+// when it came back before its old writers expired. The agent releases the
 // lost robot's pending work (accepted assistance, claimed goal) on Lost/Left.
 //
 // No threads: receive() (or poll()) takes from the readers without blocking,
@@ -147,7 +148,9 @@ class DdsTeamLink final : public TeamLink {
   std::array<int32_t, kTeamTopicCount> topics_{}, writers_{}, readers_{};
   uint64_t seq_ = 0;
   std::deque<Envelope> inbox_;
+  uint64_t incarnation_ = 0;
   std::set<int> alive_, gone_;
+  std::map<int, uint64_t> incarnations_;  // teammates' presence payloads
   std::vector<TeammateEvent> events_;
   LinkStats stats_;
   DdsLinkStats dds_stats_;

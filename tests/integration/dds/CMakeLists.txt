@@ -1,5 +1,5 @@
 # The DDS team link against real Cyclone DDS on loopback (config/cyclonedds.xml).
-# Each test uses a domain id of its own (70..79) so that ctest -j cannot mix them.
+# Each test uses a domain id of its own (69..79) so that ctest -j cannot mix them.
 set(_dds_xml DVLC_CYCLONEDDS_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds.xml")
 
 add_executable(dds_teammate dds_teammate.cpp)
@@ -17,6 +17,7 @@ add_dependencies(test_dds_multiprocess dds_teammate)
 # second label is set after discovery (keep the names in step with the TESTs).
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/dds_multiprocess_labels.cmake
      "set_tests_properties(DdsMultiprocess.KilledTeammateIsLostWithin3sAndCatchesUpAfterRestart\n"
+     "  DdsMultiprocess.FastRestartIsReportedAsJoinedAgain\n"
      "  DdsMultiprocess.XmitLossinessThinsBestEffortStateButReliableStatementsAllArrive\n"
      "  PROPERTIES LABELS \"integration;multiprocess\")\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/dds_multiprocess_labels.cmake)

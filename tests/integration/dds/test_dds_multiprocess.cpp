@@ -180,6 +180,36 @@ TEST(DdsMultiprocess, KilledTeammateIsLostWithin3sAndCatchesUpAfterRestart) {
   EXPECT_TRUE(a->lost_teammates().empty());
 }
 
+// Restarted before the old incarnation's lease ran out: still seen as Joined.
+TEST(DdsMultiprocess, FastRestartIsReportedAsJoinedAgain) {
+  constexpr int kDomain = 78;
+  ddstest::TestClock clock;
+  auto a = open_link(loopback_config(kDomain, 0, {0, 1}), clock);
+  auto helper = std::make_unique<Child>(teammate_args(kDomain, 1, "0,1"));
+  ASSERT_NE(helper->wait_line("READY", 15s), "") << helper->log;
+  ASSERT_TRUE(wait_until([&] { a->poll(); return a->is_alive(1); }, 5s));
+  a->take_teammate_events();
+  helper->kill_now();
+  helper = std::make_unique<Child>(teammate_args(kDomain, 1, "0,1"));
+  const auto restarted = Steady::now();
+  int joined = 0, lost = 0;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        a->poll();
+        for (auto& e : a->take_teammate_events()) {
+          joined += e.robot == 1 && e.kind == TeammateEvent::Kind::Joined;
+          lost += e.robot == 1 && e.kind == TeammateEvent::Kind::Lost;
+        }
+        return joined > 0;
+      },
+      5s));
+  std::printf("fast restart: joined again after %.3f s (lost events in between: %d)\n",
+              std::chrono::duration<double>(Steady::now() - restarted).count(), lost);
+  std::this_thread::sleep_for(1500ms);  // the old incarnation's lease expires meanwhile
+  a->poll();
+  EXPECT_TRUE(a->is_alive(1)) << a->status();
+}
+
 TEST(DdsMultiprocess, XmitLossinessThinsBestEffortStateButReliableStatementsAllArrive) {
   constexpr int kDomain = 76;
   constexpr int kBurst = 400;

@@ -111,6 +111,23 @@ TEST(DdsTeamLink, LateJoinerCatchesUpOnTransientLocalTopics) {
   EXPECT_TRUE(late->is_alive(0));
 }
 
+TEST(DdsTeamLink, CleanShutdownIsReportedAsLeft) {
+  auto links = open_team(69, {0, 1});
+  links[0]->take_teammate_events();
+  links[1].reset();
+  std::vector<TeammateEvent> ev;
+  ASSERT_TRUE(wait_until(
+      [&] {
+        links[0]->poll();
+        for (auto& e : links[0]->take_teammate_events()) ev.push_back(e);
+        return !ev.empty();
+      },
+      3s));
+  EXPECT_EQ(ev[0].robot, 1);
+  EXPECT_EQ(ev[0].kind, TeammateEvent::Kind::Left);
+  EXPECT_EQ(links[0]->lost_teammates(), std::vector<int>{1});
+}
+
 TEST(DdsTeamLink, PublishingNeverBlocksOnAReaderThatDoesNotTake) {
   auto links = open_team(73, {0, 1});
   RobotStateMsg st;
