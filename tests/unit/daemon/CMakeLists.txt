@@ -1,0 +1,2 @@
+dvlc_test(NAME test_daemon_notify SOURCES test_sd_notify.cpp DEPS dvlc_onboard_daemon dvlc_drivers_can)
+dvlc_test(NAME test_daemon_lifecycle SOURCES test_lifecycle.cpp DEPS dvlc_onboard_daemon)
