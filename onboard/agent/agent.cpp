@@ -93,6 +93,9 @@ void Agent::tick() {
   if (auto p = hal_.pose->latest()) {
     pose_ = p->pose;
     have_pose_ = true;
+    if (pose_history_.empty() || p->stamp > pose_history_.back().stamp) pose_history_.push_back(*p);
+    while (pose_history_.size() > 2 && pose_history_.back().stamp - pose_history_.front().stamp > hal::from_seconds(3.0))
+      pose_history_.pop_front();
   }
   if (!have_pose_) return;
   ingest_sensors();
@@ -118,12 +121,41 @@ void Agent::ingest_sensors() {
   auto scan = hal_.lidar ? hal_.lidar->poll() : std::nullopt;
   if (!scan) return;
   last_scan_ = *scan;
+  scan_history_.push_back(*scan);
+  if (scan_history_.size() > 8) scan_history_.pop_front();
   const double t = now_s();
   if (t - last_scan_insert_s_ < cfg_.lidar_min_period_s) return;
   last_scan_insert_s_ = t;
   hal::Pose sensor = pose_;
   sensor.z += hal_.lidar->mount_height();
   mapper_->insert_scan(*scan, sensor);
+}
+
+hal::Pose Agent::pose_at(hal::Time t) const {
+  const hal::PoseStamped* best = nullptr;
+  for (const auto& p : pose_history_)
+    if (!best || std::llabs((p.stamp - t).count()) < std::llabs((best->stamp - t).count())) best = &p;
+  return best ? best->pose : pose_;
+}
+
+std::shared_ptr<Agent::Snapshot> Agent::snapshot(const std::vector<size_t>& cameras) {
+  auto snap = std::make_shared<Snapshot>();
+  hal::Time stamp{-1};
+  for (size_t k : cameras) {
+    if (k >= hal_.cameras.size()) continue;
+    auto img = hal_.cameras[k]->latest();
+    snap->images.push_back(img ? *img : hal::Image{});
+    snap->cameras.push_back(hal_.cameras[k]->info());
+    if (img && stamp.count() < 0) stamp = img->stamp;
+  }
+  if (stamp.count() < 0) stamp = hal_.clock->now();
+  snap->pose = pose_at(stamp);
+  snap->scan = last_scan_;
+  for (const auto& s : scan_history_)
+    if (std::llabs((s.stamp - stamp).count()) < std::llabs((snap->scan.stamp - stamp).count())) snap->scan = s;
+  // Grounding uses one pose for camera and LiDAR: the sweep's own pose.
+  snap->pose = pose_at(snap->scan.stamp);
+  return snap;
 }
 
 void Agent::receive_messages() {

@@ -4,6 +4,7 @@
 // clock. tick() is called at the control rate by whoever runs it (the
 // in-process runner or the daemon); it never blocks: reasoner calls are
 // asynchronous and the robot keeps moving while they are answered.
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -110,6 +111,9 @@ class Agent {
   void count_step(const std::string& what);
   void emit(AgentEventKind k, const std::string& detail, hal::Vec2 p = {}, bool room = false);
   void ingest_sensors();
+  // A snapshot of the images with the pose and sweep of their capture time.
+  std::shared_ptr<Snapshot> snapshot(const std::vector<size_t>& cameras);
+  hal::Pose pose_at(hal::Time t) const;
   void receive_messages();
   void handle(const Envelope& e);
   void broadcast_periodic();
@@ -179,6 +183,9 @@ class Agent {
   hal::Pose pose_;
   bool have_pose_ = false;
   hal::LidarScan last_scan_;
+  std::deque<hal::PoseStamped> pose_history_;  // the last few seconds
+  std::deque<hal::LidarScan> scan_history_;    // the last few sweeps
+  double faced_s_ = -1;
   double last_scan_insert_s_ = -1e9;
   std::map<int, Teammate> team_;
   std::vector<DoorRecord> doors_;

@@ -28,7 +28,36 @@ hal::Vec2 unit(hal::Vec2 v) {
   return {v.x / n, v.y / n};
 }
 const hal::JointVector kStowed{M_PI, -2.2, 2.0, -1.4, -M_PI / 2, 0};
+constexpr double kHandleOffset = 0.06;  // a handle stands this far off the leaf (m)
 }  // namespace
+
+// The normal of the wall a door sits in, pointing to `toward`: the principal
+// direction of the occupied cells around the door is the wall's; without
+// enough of them, the direction to `toward` stands in.
+hal::Vec2 door_normal(const GridMap& map, hal::Vec2 door, hal::Vec2 toward) {
+  const double r = 0.9;
+  const auto c0 = map.to_cell(door.x, door.y);
+  const int n = static_cast<int>(std::ceil(r / map.resolution()));
+  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  int count = 0;
+  for (int dy = -n; dy <= n; ++dy)
+    for (int dx = -n; dx <= n; ++dx) {
+      const CellIndex c{c0.x + dx, c0.y + dy};
+      if (map.at(c) != Cell::Occupied) continue;
+      const auto w = map.to_world(c);
+      if (std::hypot(w.x - door.x, w.y - door.y) > r) continue;
+      sx += w.x, sy += w.y, sxx += w.x * w.x, syy += w.y * w.y, sxy += w.x * w.y;
+      ++count;
+    }
+  hal::Vec2 fallback = unit({toward.x - door.x, toward.y - door.y});
+  if (count < 6) return fallback;
+  const double mx = sx / count, my = sy / count;
+  const double cxx = sxx / count - mx * mx, cyy = syy / count - my * my, cxy = sxy / count - mx * my;
+  const double angle = 0.5 * std::atan2(2 * cxy, cxx - cyy);  // wall direction
+  hal::Vec2 nrm{-std::sin(angle), std::cos(angle)};
+  if (nrm.x * fallback.x + nrm.y * fallback.y < 0) nrm = {-nrm.x, -nrm.y};
+  return nrm;
+}
 
 void Agent::on_assist_request(int from, const AssistRequestMsg& m) {
   DoorRecord* d = find_door(m.position);
@@ -89,7 +118,8 @@ void Agent::start_job(const DoorRecord& door, uint32_t request_id, int requester
   job_->request_id = request_id;
   job_->requester = requester;
   job_->door = door.position;
-  job_->approach = door.approach;
+  job_->normal = door_normal(mapper_->grid(), door.position, door.approach);
+  job_->approach = {door.position.x + 0.75 * job_->normal.x, door.position.y + 0.75 * job_->normal.y};
   job_->started_s = job_->stage_started_s = now_s();
   set_mode(requester == cfg_.self.id ? Mode::Execute : Mode::Assist);
   link_.publish(GoalMsg{true, door.approach});
@@ -97,6 +127,7 @@ void Agent::start_job(const DoorRecord& door, uint32_t request_id, int requester
 
 void Agent::finish_job(bool success) {
   if (!job_) return;
+  trace(cfg_.self.id, now_s(), "job %s in stage %d", success ? "done" : "FAILED", static_cast<int>(job_->stage));
   halt();
   if (hal_.arm) hal_.arm->command_joints(kStowed);
   for (auto& d : doors_)
@@ -127,24 +158,40 @@ void Agent::on_handle_grounding(const Pending& p, const Json& reply) {
   job_->waiting_reply = false;
   const auto& img = p.snap->images[p.camera];
   auto r = parse_grounding(reply, img.width, img.height);
-  const hal::Vec2 n = unit({job_->approach.x - job_->door.x, job_->approach.y - job_->door.y});
-  HandlePoint h{job_->door.x + 0.06 * n.x, job_->door.y + 0.06 * n.y, kDefaultHandleHeight};
+  // The handle lies on the door's plane: intersect the box centre's bearing
+  // with it (LiDAR rarely reaches a handle at arm's length from the base).
+  job_->normal = door_normal(mapper_->grid(), job_->door, {p.snap->pose.x, p.snap->pose.y});
+  const hal::Vec2 n = job_->normal;
+  HandlePoint h{job_->door.x + kHandleOffset * n.x, job_->door.y + kHandleOffset * n.y, kDefaultHandleHeight};
   if (r.ok()) {
-    const double mount = hal_.lidar ? hal_.lidar->mount_height() : 0.0;
     const auto& cam = p.snap->cameras[p.camera];
-    auto g = ground_box(r.value->box, cam, p.snap->pose, p.snap->scan, mount, mapper_->grid(), cfg_.grounding);
-    if (g.ok && dist(g.position, job_->door) < 1.2) {
-      h.x = g.position.x;
-      h.y = g.position.y;
-      // Height from the box centre's elevation and the range.
-      const double fx = (cam.width / 2.0) / std::tan(cam.hfov / 2.0);
-      const double vc = 0.5 * (r.value->box.y_min + r.value->box.y_max);
-      const double elev = std::atan((cam.height / 2.0 - vc) / fx);
-      const double z = p.snap->pose.z + cam.mount_height + g.range * std::tan(elev);
-      if (z > 0.5 && z < 1.6) h.z = z;
+    const double uc = 0.5 * (r.value->box.x_min + r.value->box.x_max) - 0.5;
+    const double th = p.snap->pose.yaw + cam.yaw_offset + pixel_bearing(cam, uc);
+    const hal::Vec2 dir{std::cos(th), std::sin(th)}, c{p.snap->pose.x, p.snap->pose.y};
+    const double denom = dir.x * n.x + dir.y * n.y;
+    if (std::fabs(denom) > 0.2) {
+      const double t = ((job_->door.x - c.x) * n.x + (job_->door.y - c.y) * n.y) / denom;
+      const hal::Vec2 on_leaf{c.x + t * dir.x, c.y + t * dir.y};
+      if (t > 0 && dist(on_leaf, job_->door) < 1.0) {
+        h.x = on_leaf.x + kHandleOffset * n.x;
+        h.y = on_leaf.y + kHandleOffset * n.y;
+        const double fx = (cam.width / 2.0) / std::tan(cam.hfov / 2.0);
+        const double vc = 0.5 * (r.value->box.y_min + r.value->box.y_max);
+        const double z = p.snap->pose.z + cam.mount_height + t * (cam.height / 2.0 - vc) / fx;
+        if (z > 0.5 && z < 1.6) h.z = z;
+      }
     }
   }
+  if (job_->handle && job_->refined) {
+    // Second look, straight ahead: keep the stand-off, take the better fix.
+    if (r.ok()) job_->handle = h;
+    trace(cfg_.self.id, now_s(), "handle refined to (%.2f, %.2f, %.2f)", job_->handle->x, job_->handle->y,
+          job_->handle->z);
+    return;
+  }
   job_->handle = h;
+  trace(cfg_.self.id, now_s(), "handle at (%.2f, %.2f, %.2f) (%s), door (%.2f, %.2f)", h.x, h.y, h.z,
+        r.ok() ? "grounded" : "default", job_->door.x, job_->door.y);
   // Stand square in front of the handle, kStandOff from the door plane.
   job_->approach = {h.x + kStandOff * n.x, h.y + kStandOff * n.y};
   job_->stage = AssistJob::Stage::Reach;
@@ -170,6 +217,7 @@ void Agent::on_door_check(const Pending& p, const Json& reply) {
   job_->stage_started_s = now_s();
   job_->waypoints.clear();
   job_->handle.reset();
+  job_->refined = false;
 }
 
 void Agent::assist_tick() {
@@ -177,10 +225,12 @@ void Agent::assist_tick() {
   using S = AssistJob::Stage;
   const double t = now_s();
   if (t - job_->started_s > cfg_.assist_timeout_s || t - job_->stage_started_s > kStageTimeoutS) {
+    trace(cfg_.self.id, t, "job timeout in stage %d", static_cast<int>(job_->stage));
     finish_job(false);
     return;
   }
   auto next = [&](S s) {
+    trace(cfg_.self.id, t, "job stage %d -> %d", static_cast<int>(job_->stage), static_cast<int>(s));
     job_->stage = s;
     job_->stage_started_s = t;
     job_->waypoints.clear();
@@ -211,14 +261,10 @@ void Agent::assist_tick() {
     case S::Locate: {
       if (job_->waiting_reply) return;
       if (hal_.cameras.empty()) return finish_job(false);
-      auto img = hal_.cameras[0]->latest();
-      if (!img) return;
-      auto snap = std::make_shared<Snapshot>();
-      snap->pose = pose_;
-      snap->scan = last_scan_;
-      snap->images = {*img};
-      snap->cameras = {hal_.cameras[0]->info()};
-      GroundingRequest g{{"door handle"}, 0, *img};
+      auto snap = snapshot({0});
+      // An image taken after the body stopped turning.
+      if (snap->images[0].empty() || hal::to_seconds(snap->images[0].stamp) < job_->stage_started_s + 0.05) return;
+      GroundingRequest g{{"door handle"}, 0, snap->images[0]};
       job_->waiting_reply = true;
       submit(make_request(cfg_.self.id, g), Pending{PromptType::Grounding, "handle", 0, snap, "door handle"});
       return;
@@ -228,7 +274,23 @@ void Agent::assist_tick() {
       if (job_->waypoints.empty()) {
         if (motion_.status() == MotionStatus::Moving) return;
         const hal::Vec2 to_handle = unit({job_->handle->x - pose_.x, job_->handle->y - pose_.y});
-        if (!motion_.face(pose_, std::atan2(to_handle.y, to_handle.x), 0.04)) return;
+        if (!motion_.face(pose_, std::atan2(to_handle.y, to_handle.x), 0.04)) {
+          faced_s_ = -1;
+          return;
+        }
+        if (faced_s_ < 0) faced_s_ = t;
+        if (!job_->refined) {
+          // Look again with the handle near the image centre, where a small
+          // bearing error costs least, from an image taken standing still.
+          auto snap = snapshot({0});
+          if (snap->images[0].empty() || hal::to_seconds(snap->images[0].stamp) < faced_s_ + 0.05) return;
+          job_->refined = true;
+          job_->waiting_reply = true;
+          GroundingRequest g{{"door handle"}, 0, snap->images[0]};
+          submit(make_request(cfg_.self.id, g), Pending{PromptType::Grounding, "handle", 0, snap, "door handle"});
+          return;
+        }
+        if (job_->waiting_reply) return;
         // Handle in the body frame.
         const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
         const double wx = job_->handle->x - pose_.x, wy = job_->handle->y - pose_.y;
@@ -253,7 +315,21 @@ void Agent::assist_tick() {
         auto free_space = [](double, double, double z) { return z < 0.05; };
         // Away from the door plane: backwards in the body frame.
         auto line = planner.straight_line(hal_.arm->joints(), -kPull, 0, 0, 10, free_space);
-        if (!line) return finish_job(false);
+        if (!line) {
+          // Position-only steps along the line, each seeded by the last.
+          const auto q0 = hal_.arm->joints();
+          const auto ee = hal_.arm_model.forward_kinematics(q0);
+          std::vector<hal::JointVector> steps;
+          hal::JointVector q = q0;
+          for (int k = 1; k <= 12; ++k) {
+            auto qk = planner.inverse_kinematics(ee.x() - kPull * k / 12.0, ee.y(), ee.z(), q, free_space);
+            if (!qk) break;
+            q = *qk;
+            steps.push_back(q);
+          }
+          if (steps.size() < 9) return finish_job(false);  // could not pull far enough
+          line = steps;
+        }
         job_->waypoints = *line;
         job_->waypoint = 0;
       }
@@ -263,15 +339,11 @@ void Agent::assist_tick() {
       break;
     case S::Check: {
       if (job_->waiting_reply) return;
-      if (t - job_->stage_started_s < 2.0) return;  // let the leaf swing
-      auto img = hal_.cameras.empty() ? std::nullopt : hal_.cameras[0]->latest();
-      if (!img) return;
-      auto snap = std::make_shared<Snapshot>();
-      snap->pose = pose_;
-      snap->images = {*img};
-      snap->cameras = {hal_.cameras[0]->info()};
+      if (hal_.cameras.empty()) return finish_job(false);
+      auto snap = snapshot({0});
+      if (snap->images[0].empty() || hal::to_seconds(snap->images[0].stamp) < job_->stage_started_s + 1.5) return;
       job_->waiting_reply = true;
-      BlockedDoorRequest b{cfg_.self.id, cfg_.team, 0, *img};
+      BlockedDoorRequest b{cfg_.self.id, cfg_.team, 0, snap->images[0]};
       submit(make_request(cfg_.self.id, b), Pending{PromptType::BlockedDoor, "door_check", 0, snap});
       return;
     }
@@ -292,7 +364,14 @@ void Agent::assist_tick() {
     if (job_->waypoint < job_->waypoints.size()) return;
   }
   switch (job_->stage) {
-    case S::Reach: next(S::Pull); break;
+    case S::Reach: {
+      const auto t_ee = hal_.arm_model.forward_kinematics(hal_.arm->joints());
+      const double c = std::cos(pose_.yaw), sn = std::sin(pose_.yaw);
+      trace(cfg_.self.id, t, "reached: ee (%.2f, %.2f, %.2f) handle (%.2f, %.2f, %.2f)", pose_.x + c * t_ee.x() - sn * t_ee.y(),
+            pose_.y + sn * t_ee.x() + c * t_ee.y(), pose_.z + t_ee.z(), job_->handle->x, job_->handle->y, job_->handle->z);
+      next(S::Pull);
+      break;
+    }
     case S::Pull: next(S::Retract); break;
     case S::Retract: next(S::Check); break;
     default: break;

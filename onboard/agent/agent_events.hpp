@@ -34,4 +34,8 @@ using AgentEventSink = std::function<void(const AgentEvent&)>;
 
 const char* to_string(AgentEventKind k);
 
+// Developer trace on stderr when DVLC_TRACE is set (robot id filter: DVLC_TRACE=1 for robot 1, 'all').
+bool trace_enabled(int robot);
+void trace(int robot, double t_s, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
+
 }  // namespace dvlc::onboard

@@ -44,14 +44,9 @@ void Agent::perception_tick() {
   const double t = now_s();
   if (t - last_perception_s_ < cfg_.perception_period_s) return;
   if (in_flight("verify") || in_flight("door") || in_flight("ground")) return;
-  auto snap = std::make_shared<Snapshot>();
-  snap->pose = pose_;
-  snap->scan = last_scan_;
-  for (auto* cam : hal_.cameras) {
-    auto img = cam->latest();
-    snap->images.push_back(img ? *img : hal::Image{});
-    snap->cameras.push_back(cam->info());
-  }
+  std::vector<size_t> all;
+  for (size_t k = 0; k < hal_.cameras.size(); ++k) all.push_back(k);
+  auto snap = snapshot(all);
   if (snap->images.empty()) return;
   last_perception_s_ = t;
 

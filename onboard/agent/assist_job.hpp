@@ -20,6 +20,7 @@ struct Agent::AssistJob {
   int requester = -1;
   hal::Vec2 door;
   hal::Vec2 approach;
+  hal::Vec2 normal;  // of the door's wall, towards our side
   Stage stage = Stage::Navigate;
   double started_s = 0;
   double stage_started_s = 0;
@@ -29,6 +30,7 @@ struct Agent::AssistJob {
   std::vector<hal::JointVector> waypoints;
   size_t waypoint = 0;
   bool waiting_reply = false;
+  bool refined = false;  // the handle was re-located with the camera facing it
 };
 
 }  // namespace dvlc::onboard

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "onboard/agent/agent_events.hpp"
+
 namespace dvlc::onboard {
 
 namespace {
@@ -51,10 +53,12 @@ bool MotionController::go_to(const GridMap& map, const hal::Pose& pose, hal::Vec
   blocked_count_ = 0;
   stuck_since_ = -1;
   if (!replan(map, pose)) {
+    trace(cfg_.self.id, last_t_, "go_to (%.1f, %.1f): no route from (%.1f, %.1f)", goal.x, goal.y, pose.x, pose.y);
     stop();
     status_ = MotionStatus::Failed;
     return false;
   }
+  trace(cfg_.self.id, last_t_, "go_to (%.1f, %.1f) from (%.1f, %.1f)", goal.x, goal.y, pose.x, pose.y);
   last_plan_t_ = last_t_;
   status_ = MotionStatus::Moving;
   return true;
@@ -81,6 +85,35 @@ void MotionController::command(const VelocityCommand& c, const hal::Pose& pose) 
     if (!cfg_.geofence.contains(ahead)) v = 0;
     hal_.base->command(v, c.omega);
   }
+}
+
+// Away from the obstacles within 1 m: a blocked body first backs off, then
+// the planner tries again from a pose it can leave.
+VelocityCommand MotionController::escape(const GridMap& map, const hal::Pose& pose) const {
+  const double r = 1.0, res = map.resolution();
+  const auto c0 = map.to_cell(pose.x, pose.y);
+  const int n = static_cast<int>(std::ceil(r / res));
+  double ex = 0, ey = 0;
+  for (int dy = -n; dy <= n; ++dy)
+    for (int dx = -n; dx <= n; ++dx) {
+      const CellIndex c{c0.x + dx, c0.y + dy};
+      if (map.at(c) != Cell::Occupied) continue;
+      const auto w = map.to_world(c);
+      const double vx = pose.x - w.x, vy = pose.y - w.y, d2 = vx * vx + vy * vy;
+      if (d2 < 1e-6 || d2 > r * r) continue;
+      ex += vx / d2;
+      ey += vy / d2;
+    }
+  VelocityCommand v;
+  const double norm = std::hypot(ex, ey);
+  if (norm < 1e-9) return v;
+  const double speed = std::min(0.4, cfg_.local.max_speed);
+  v.vx = speed * ex / norm;
+  v.vy = speed * ey / norm;
+  // A ground base backs off when the obstacles are in front of it.
+  const double along = std::cos(pose.yaw) * ex + std::sin(pose.yaw) * ey;
+  v.v = along < 0 ? -0.15 : 0.15;
+  return v;
 }
 
 bool MotionController::face(const hal::Pose& pose, double yaw, double tolerance) {
@@ -112,6 +145,7 @@ MotionStatus MotionController::update(const GridMap& map, const hal::Pose& pose,
     stuck_since_ = t_s;
     stuck_ref_ = {pose.x, pose.y};
   } else if (t_s - stuck_since_ > kStuckWindowS) {
+    trace(cfg_.self.id, t_s, "stuck at (%.1f, %.1f) going to (%.1f, %.1f)", pose.x, pose.y, goal_->x, goal_->y);
     stop();
     status_ = MotionStatus::Failed;
     return status_;
@@ -119,6 +153,7 @@ MotionStatus MotionController::update(const GridMap& map, const hal::Pose& pose,
   if (t_s - last_plan_t_ > kReplanPeriodS) {
     last_plan_t_ = t_s;
     if (!replan(map, pose)) {
+      trace(cfg_.self.id, t_s, "replan failed at (%.1f, %.1f) to (%.1f, %.1f)", pose.x, pose.y, goal_->x, goal_->y);
       stop();
       status_ = MotionStatus::Failed;
       return status_;
@@ -126,13 +161,15 @@ MotionStatus MotionController::update(const GridMap& map, const hal::Pose& pose,
   }
   VelocityCommand c = local_->step(map, pose, velocity_, t_s);
   if (c.done) {
+    trace(cfg_.self.id, t_s, "planner done at (%.1f, %.1f), goal (%.1f, %.1f)", pose.x, pose.y, goal_->x, goal_->y);
     stop();
     status_ = dist({pose.x, pose.y}, *goal_) <= tolerance_ + 0.3 ? MotionStatus::Arrived : MotionStatus::Failed;
     return status_;
   }
   if (c.blocked) {
     ++stats_.blocked;
-    command(VelocityCommand{}, pose);
+    command(escape(map, pose), pose);
+    trace(cfg_.self.id, t_s, "blocked at (%.1f, %.1f)", pose.x, pose.y);
     if (++blocked_count_ > 30) {
       stop();
       status_ = MotionStatus::Failed;

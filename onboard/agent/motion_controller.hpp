@@ -37,6 +37,7 @@ class MotionController {
 
  private:
   void command(const VelocityCommand& c, const hal::Pose& pose);
+  VelocityCommand escape(const GridMap& map, const hal::Pose& pose) const;
   bool replan(const GridMap& map, const hal::Pose& pose);
 
   const AgentConfig& cfg_;

@@ -1,7 +1,10 @@
 #include "onboard/agent/task_history.hpp"
 
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 
 #include "onboard/agent/agent_events.hpp"
 
@@ -50,6 +53,26 @@ const char* to_string(AgentEventKind k) {
     case AgentEventKind::Fallback: return "fallback";
   }
   return "?";
+}
+
+}  // namespace dvlc::onboard
+
+namespace dvlc::onboard {
+
+bool trace_enabled(int robot) {
+  static const char* v = std::getenv("DVLC_TRACE");
+  if (!v) return false;
+  return std::string(v) == "all" || std::atoi(v) == robot;
+}
+
+void trace(int robot, double t_s, const char* fmt, ...) {
+  if (!trace_enabled(robot)) return;
+  std::fprintf(stderr, "[%7.2f r%d] ", t_s, robot);
+  va_list ap;
+  va_start(ap, fmt);
+  std::vfprintf(stderr, fmt, ap);
+  va_end(ap);
+  std::fputc('\n', stderr);
 }
 
 }  // namespace dvlc::onboard

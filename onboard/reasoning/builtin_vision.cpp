@@ -48,6 +48,19 @@ GroundingReply builtin_grounding(const GroundingRequest& r) {
   if (r.image.empty()) return out;
   const auto mentions = find_mentions(need);
   const auto blobs = find_colour_blobs(r.image);  // largest first
+  if (need.find("handle") != std::string::npos) {
+    // A door handle: the handle on the closed panel, else the largest handle.
+    out.action_type = 1;
+    if (auto d = find_closed_door(r.image); d && d->handle) {
+      out.box = *d->handle;
+      return out;
+    }
+    for (const auto& b : blobs)
+      if (b.name == "door handle") {
+        out.box = b.box;
+        return out;
+      }
+  }
   for (const auto& m : mentions) {
     if (m.kind == TargetKind::Door) {
       out.action_type = 1;  // a door is grounded to be opened

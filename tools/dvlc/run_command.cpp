@@ -11,6 +11,7 @@ namespace dvlc::tools {
 namespace {
 struct RunArgs {
   RunOptions opt;
+  double budget_s = 0;
   std::string policy = "dvlc";
   bool no_pictures = false, quiet = false;
 };
@@ -36,6 +37,7 @@ int execute(const RunArgs& a) {
   opt.policy = a.policy == "greedy" ? onboard::Policy::Greedy : onboard::Policy::Dvlc;
   opt.pictures = !a.no_pictures;
   opt.progress = !a.quiet;
+  if (a.budget_s > 0) opt.budget_s = a.budget_s;
   try {
     const Report r = run_mission(opt);
     print_outcome(r, opt.out_dir);
@@ -61,6 +63,7 @@ void add_options(CLI::App* c, RunArgs& a) {
   c->add_option("--link-loss", a.opt.link_loss, "team message loss probability");
   c->add_flag("--no-capability-awareness", a.opt.ablations.no_capability_awareness, "ablation");
   c->add_flag("--text-only", a.opt.ablations.text_only, "ablation: no images to the reasoner");
+  c->add_option("--budget", a.budget_s, "sim-time budget (s); default: the scenario's budget_s");
   c->add_flag("--no-pictures", a.no_pictures, "skip mini-maps and the animation");
   c->add_flag("--quiet", a.quiet, "no progress line");
 }
