@@ -58,7 +58,11 @@ std::string malformed_text(const std::string& valid, uint64_t h) {
   switch (h % 3) {
     case 0: return valid.substr(0, valid.size() / 2);                          // cut off mid-object
     case 1: return "I think the answer is the second option, but I am not sure.";  // prose, no JSON
-    default: return "{" + valid.substr(std::min<size_t>(valid.size(), 1)) + ",,}";  // broken syntax
+    default: {  // broken syntax: the colons dropped
+      std::string t = valid;
+      t.erase(std::remove(t.begin(), t.end(), ':'), t.end());
+      return t;
+    }
   }
 }
 
@@ -133,6 +137,8 @@ std::unique_ptr<VlmServer> VlmServer::start(VlmServerConfig config, std::string*
     s->port_ = s->config_.port;
   }
   s->thread_ = std::thread([self] { self->server_->listen_after_bind(); });
+  // stop() is a no-op until the accept loop runs: wait for it (bounded).
+  for (int i = 0; i < 5000 && !s->server_->is_running(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   return s;
 }
 
