@@ -21,7 +21,7 @@ DoorModel::DoorModel(const Door& door, int index, const DoorParams& params)
   n_ = {-u_.y, u_.x};
   if (door.state == DoorState::Open) {
     phase_ = DoorPhase::Open;
-    angle_ = M_PI / 2;
+    angle_ = params_.open_angle;
   }
 }
 
@@ -93,8 +93,8 @@ void DoorModel::open(int side) {
 
 bool DoorModel::step(double dt) {
   if (phase_ != DoorPhase::Opening) return false;
-  angle_ = std::min(M_PI / 2, angle_ + (M_PI / 2) * dt / params_.swing_time_s);
-  if (angle_ >= M_PI / 2) phase_ = DoorPhase::Open;
+  angle_ = std::min(params_.open_angle, angle_ + params_.open_angle * dt / params_.swing_time_s);
+  if (angle_ >= params_.open_angle) phase_ = DoorPhase::Open;
   return true;
 }
 

@@ -3,9 +3,9 @@
 // which an arm opens it.
 //
 // Geometry: the doorway segment a-b of the scenario; the hinge is at `a`, the
-// latch at `b`. The leaf swings 90 degrees about the hinge towards the side it
-// is pulled from, over `swing_time_s`, and then stands perpendicular to the
-// wall, clear of the doorway.
+// latch at `b`. The leaf swings about the hinge towards the side it
+// is pulled from, over `swing_time_s`, until it lies almost flat against the
+// wall (open_angle), clear of the doorway.
 //
 // Opening rule (one rule, tested):
 //  1. Handle points: one on each face of the closed leaf, `handle_inset` from
@@ -23,6 +23,7 @@
 //     handle (rule 3), so a straight Cartesian pull works and a wide
 //     joint-space swing may release the handle. Nothing else opens a door
 //     (except a scripted open()).
+#include <cmath>
 #include <map>
 
 #include "sim_hal/world/obstacle_map.hpp"
@@ -36,6 +37,9 @@ struct Vec3 {
 
 struct DoorParams {
   double swing_time_s = 1.5;
+  // A door opens until its leaf lies almost back against the wall, so that an
+  // open door does not narrow the corridor it opens into.
+  double open_angle = 0.96 * M_PI;
   double door_height = 2.1;
   double panel_thickness = 0.04;
   double handle_inset = 0.15;
@@ -56,7 +60,7 @@ class DoorModel {
   int index() const { return index_; }
   DoorPhase phase() const { return phase_; }
   bool blocks_passage() const { return phase_ != DoorPhase::Open; }
-  double angle() const { return angle_; }  // 0 closed .. pi/2 open
+  double angle() const { return angle_; }  // 0 closed .. open_angle open
   int swing_side() const { return side_; }  // +1: towards the left of a->b
   Vec2 hinge() const { return a_; }
   Vec2 latch() const { return b_; }
