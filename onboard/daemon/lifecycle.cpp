@@ -39,7 +39,11 @@ bool Lifecycle::step(const std::string& label, LifecycleState from, LifecycleSta
     return false;
   }
   state_ = to;
-  record({from, to, label, true, ""});
+  const char* meaning = to == LifecycleState::Inactive   ? "buses up, sensors read, drives disabled: no motion"
+                        : to == LifecycleState::Active   ? "drives enabled"
+                        : to == LifecycleState::Unconfigured ? "buses and sensors closed"
+                                                         : "";
+  record({from, to, label, true, meaning});
   return true;
 }
 
