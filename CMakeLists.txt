@@ -42,5 +42,9 @@ add_subdirectory(onboard)
 add_subdirectory(tools)
 add_subdirectory(tests)
 
+# make install: binaries (each tools/*/CMakeLists.txt), prompts, example
+# configuration and the systemd units (ExecStart follows the install prefix).
 install(DIRECTORY prompts/ DESTINATION share/dvlc/prompts)
 install(DIRECTORY config/ DESTINATION share/dvlc/config)
+install(CODE "set(DVLC_SOURCE_DIR \"${PROJECT_SOURCE_DIR}\")\nset(DVLC_BINARY_DIR \"${PROJECT_BINARY_DIR}\")")
+install(SCRIPT systemd/install_units.cmake)

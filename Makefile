@@ -37,8 +37,11 @@ test-asan: deps
 	cmake --build build-asan -j$(JOBS)
 	cd build-asan && ctest -L unit --output-on-failure -j$(JOBS)
 
+# make install [PREFIX=/usr/local] [DESTDIR=staging]: binaries, prompts,
+# example configuration, systemd units (lib/systemd/system under PREFIX).
+PREFIX ?= /usr/local
 install: build
-	cmake --install $(BUILD) --prefix $${PREFIX:-/usr/local} $${DESTDIR:+--prefix $$DESTDIR/usr/local}
+	DESTDIR="$(DESTDIR)" cmake --install $(BUILD) --prefix $(PREFIX)
 
 clean:
 	rm -rf $(BUILD) build-asan

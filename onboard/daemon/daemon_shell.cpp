@@ -79,7 +79,7 @@ int DaemonShell::run() {
   auto history = store_.load_history(&err);
   if (!err.empty()) spdlog::warn("{}: {}", opt_.name, err);
   auto map = store_.load_map(&err);
-  spdlog::info("{}: state dir {}: {} history, {} map", opt_.name, store_.dir(), history ? "restored" : "no",
+  spdlog::info("{}: state dir {}: {} history, {} map", opt_.name, store_.dir(), history ? "restored" : "no saved",
                map ? std::to_string(map->size()) + "-byte" : std::string("no"));
   if (hooks_.restore_state) hooks_.restore_state(history, map);
 

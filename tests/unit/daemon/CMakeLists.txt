@@ -1,2 +1,22 @@
 dvlc_test(NAME test_daemon_notify SOURCES test_sd_notify.cpp DEPS dvlc_onboard_daemon dvlc_drivers_can)
 dvlc_test(NAME test_daemon_lifecycle SOURCES test_lifecycle.cpp DEPS dvlc_onboard_daemon)
+dvlc_test(NAME test_robot_config SOURCES test_robot_config.cpp DEPS dvlc_onboard_daemon)
+dvlc_test(NAME test_dvlcd_process SOURCES test_dvlcd_process.cpp DEPS nlohmann_json::nlohmann_json LABELS "unit;sigterm" TIMEOUT 60)
+target_compile_definitions(test_dvlcd_process PRIVATE DVLCD_BINARY="$<TARGET_FILE:dvlcd>")
+target_include_directories(test_dvlcd_process PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_dvlcd_process dvlcd)
+
+# dvlcd --check-config on every shipped example, and on a broken file.
+file(GLOB _robot_configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/robots/*.yaml)
+foreach(_cfg ${_robot_configs})
+  get_filename_component(_n ${_cfg} NAME_WE)
+  add_test(NAME dvlcd_check_config_${_n} COMMAND dvlcd --check-config ${_cfg})
+  set_tests_properties(dvlcd_check_config_${_n} PROPERTIES LABELS unit)
+endforeach()
+add_test(NAME dvlcd_check_config_broken
+  COMMAND sh -c "$<TARGET_FILE:dvlcd> --check-config ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_robot.yaml > broken.out; rc=$?; cat broken.out; [ $rc -eq 1 ] && grep -q 'broken_robot.yaml:[0-9]*: can.arm.nodes\\[2\\]: node id 12' broken.out")
+set_tests_properties(dvlcd_check_config_broken PROPERTIES LABELS unit)
+
+# make install into a temporary DESTDIR, and systemd-analyze verify on the units.
+add_test(NAME install_layout COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_install_layout.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_layout PROPERTIES LABELS "unit;install" TIMEOUT 120)
