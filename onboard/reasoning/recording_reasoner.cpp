@@ -3,8 +3,8 @@
 namespace dvlc::onboard {
 
 RecordingReasoner::RecordingReasoner(std::unique_ptr<Reasoner> inner, std::shared_ptr<TranscriptWriter> writer,
-                                     const PromptLibrary* prompts, const hal::Clock& clock)
-    : inner_(std::move(inner)), writer_(std::move(writer)), prompts_(prompts), clock_(clock) {}
+                                     std::shared_ptr<const PromptLibrary> prompts, const hal::Clock& clock)
+    : inner_(std::move(inner)), writer_(std::move(writer)), prompts_(std::move(prompts)), clock_(clock) {}
 
 Ticket RecordingReasoner::submit(ReasonerRequest request) {
   TranscriptEntry e;

@@ -20,7 +20,7 @@ class RecordingReasoner final : public Reasoner {
  public:
   // prompts may be null (no prompt hash recorded).
   RecordingReasoner(std::unique_ptr<Reasoner> inner, std::shared_ptr<TranscriptWriter> writer,
-                    const PromptLibrary* prompts, const hal::Clock& clock);
+                    std::shared_ptr<const PromptLibrary> prompts, const hal::Clock& clock);
   Ticket submit(ReasonerRequest request) override;
   std::optional<ReasonerReply> poll(Ticket ticket) override;
   void cancel(Ticket ticket) override;
@@ -33,7 +33,7 @@ class RecordingReasoner final : public Reasoner {
  private:
   std::unique_ptr<Reasoner> inner_;
   std::shared_ptr<TranscriptWriter> writer_;
-  const PromptLibrary* prompts_;
+  std::shared_ptr<const PromptLibrary> prompts_;
   const hal::Clock& clock_;
   std::map<Ticket, TranscriptEntry> open_;
   std::map<std::string, uint64_t> occurrences_;

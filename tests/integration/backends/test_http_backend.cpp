@@ -281,7 +281,7 @@ TEST_F(HttpBackend, RecordThenReplayGivesIdenticalReplies) {
   auto server = serve(sc);
   const auto dir = bt::temp_dir("http_record");
   const std::string path = (dir / "transcript.jsonl").string();
-  const auto lib = prompts();
+  const auto lib = std::make_shared<const PromptLibrary>(prompts());
   const auto reqs = bt::sample_requests();
   std::vector<ReasonerReply> recorded;
   ReasonerStats rec_stats;
@@ -289,7 +289,7 @@ TEST_F(HttpBackend, RecordThenReplayGivesIdenticalReplies) {
     std::string err;
     auto writer = TranscriptWriter::open(path, &err);
     ASSERT_TRUE(writer) << err;
-    ValidatingReasoner v(std::make_unique<RecordingReasoner>(client(client_config(*server), clock_), writer, &lib, clock_),
+    ValidatingReasoner v(std::make_unique<RecordingReasoner>(client(client_config(*server), clock_), writer, lib, clock_),
                          std::make_unique<BuiltinReasoner>());
     for (const auto& q : reqs) recorded.push_back(wait(v, v.submit(q), clock_));
     rec_stats = v.stats();

@@ -75,8 +75,9 @@ TEST(RecordReplay, ReplayGivesIdenticalRepliesAtTheSameSimTimes) {
   const std::string path = (dir / "t.jsonl").string();
   const auto reqs = bt::sample_requests();
   std::string err;
-  auto lib = PromptLibrary::load("prompts", &err);
-  ASSERT_TRUE(lib) << err;
+  auto loaded = PromptLibrary::load("prompts", &err);
+  ASSERT_TRUE(loaded) << err;
+  auto lib = std::make_shared<const PromptLibrary>(*loaded);
   std::vector<ReasonerReply> recorded;
   std::vector<dvlc::hal::Time> rec_at;
   {
@@ -84,7 +85,7 @@ TEST(RecordReplay, ReplayGivesIdenticalRepliesAtTheSameSimTimes) {
     auto writer = TranscriptWriter::open(path, &err);
     ASSERT_TRUE(writer) << err;
     RecordingReasoner rec(std::make_unique<LatencyReasoner>(std::make_unique<BuiltinReasoner>(), clock), writer,
-                          &*lib, clock);
+                          lib, clock);
     recorded = run_all(rec, clock, reqs, &rec_at);
     // A cancelled call is recorded too.
     const Ticket t = rec.submit(reqs[0]);

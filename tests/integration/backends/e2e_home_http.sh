@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# End to end (issue 4): the home mission with the HTTP backend against
+# `dvlc vlm-serve` on loopback, recorded, then replayed from the transcript.
+#   e2e_home_http.sh DVLC_BIN OUT_DIR [vlm-serve fault flags...]
+# With fault flags the report must also count fallbacks. Run from the source
+# tree (prompts/ and config/ are found from the working directory).
+set -euo pipefail
+dvlc=$1
+out=$2
+shift 2
+faults=("$@")
+rm -rf "$out"
+mkdir -p "$out"
+
+field() {  # field FILE EXPR  -> compact JSON of a report field
+  python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); print(json.dumps(eval(sys.argv[2], {}, {"r": r}), sort_keys=True))' "$1" "$2"
+}
+
+"$dvlc" vlm-serve --port 0 --quiet "${faults[@]}" >"$out/serve.log" 2>&1 &
+server=$!
+trap 'kill $server 2>/dev/null || true; wait $server 2>/dev/null || true' EXIT
+url=""
+for _ in $(seq 1 100); do
+  url=$(grep -o 'http://[0-9.]*:[0-9]*/v1' "$out/serve.log" || true)
+  [ -n "$url" ] && break
+  sleep 0.1
+done
+if [ -z "$url" ]; then
+  echo "e2e: dvlc vlm-serve did not start:" >&2
+  cat "$out/serve.log" >&2
+  exit 1
+fi
+echo "e2e: vlm-serve at $url ${faults[*]:-}"
+
+"$dvlc" run --scenario home --reasoner http --vlm-url "$url" --record "$out/live/transcript.jsonl" \
+  --out "$out/live" --no-pictures --quiet
+"$dvlc" run --scenario home --reasoner replay --replay "$out/live/transcript.jsonl" \
+  --out "$out/replay" --no-pictures --quiet
+
+live=$out/live/report.json
+replay=$out/replay/report.json
+status=0
+echo "e2e: transcript $(wc -l <"$out/live/transcript.jsonl") lines; vlm_calls $(field "$live" 'r["vlm_calls"]');" \
+  "fallbacks $(field "$live" 'r.get("vlm_fallbacks")'); invalid $(field "$live" 'r.get("vlm_invalid_replies")')"
+if [ "$(field "$live" 'r["success"]')" != "true" ]; then
+  echo "e2e: FAIL: the HTTP run did not succeed (failure_stage $(field "$live" 'r["failure_stage"]'), missing $(field "$live" 'r.get("missing")'))" >&2
+  status=1
+fi
+for f in success completion_time_s steps total_steps vlm_calls vlm_fallbacks; do
+  a=$(field "$live" "r.get('$f')")
+  b=$(field "$replay" "r.get('$f')")
+  if [ "$a" != "$b" ]; then
+    echo "e2e: FAIL: replay differs in $f: live $a, replay $b" >&2
+    status=1
+  else
+    echo "e2e: $f equal in live and replay: $a"
+  fi
+done
+if [ ${#faults[@]} -gt 0 ]; then
+  n=$(field "$live" 'sum(r.get("vlm_fallbacks", {}).values())')
+  inv=$(field "$live" 'sum(r.get("vlm_invalid_replies", {}).values())')
+  if [ "$inv" = "0" ]; then
+    echo "e2e: FAIL: faults were injected but the report counts no invalid replies" >&2
+    status=1
+  fi
+  echo "e2e: with faults: $inv invalid replies, $n fallbacks to the built-in reasoner"
+fi
+exit $status
