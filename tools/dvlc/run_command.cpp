@@ -56,6 +56,7 @@ void add_options(CLI::App* c, RunArgs& a) {
   c->add_option("--vlm-url", a.opt.vlm_url, "OpenAI-compatible base URL, e.g. http://127.0.0.1:8000/v1");
   c->add_option("--vlm-model", a.opt.vlm_model, "model name for the HTTP backend");
   c->add_option("--vlm-key-file", a.opt.vlm_key_file, "file holding the API key (mode 0600)");
+  c->add_option("--bbox-format", a.opt.bbox_format, "box convention of the model: pixels | pixels_resized | norm1000");
   c->add_option("--record", a.opt.record_file, "write a JSONL transcript of every reasoner call");
   c->add_option("--replay", a.opt.replay_file, "answer from a recorded transcript");
   c->add_option("--latency", a.opt.reasoning_latency_s, "mean modelled reasoning latency per call (s)");

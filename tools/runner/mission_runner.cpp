@@ -227,6 +227,7 @@ Report run_mission(const RunOptions& opt) {
   r["completion_time_s"] = score.completion_time_s ? json(std::round(*score.completion_time_s * 10) / 10) : json();
   r["budget_s"] = budget;
   json steps = json::object(), bytes = json::object(), calls = json::object(), reasoning = json::object();
+  json fallbacks = json::object(), invalid = json::object();
   int total = 0;
   std::vector<double> cycle;
   for (auto& m : team) {
@@ -235,6 +236,8 @@ Report run_mission(const RunOptions& opt) {
     total += m.agent->steps();
     bytes[id] = m.link->stats().bytes_sent;
     calls[id] = m.reasoner->stats().calls;
+    fallbacks[id] = m.reasoner->stats().fallbacks;
+    invalid[id] = m.reasoner->stats().invalid_replies;
     reasoning[id] = std::round(m.reasoner->stats().latency_total_s * 10) / 10;
     const auto& s = m.agent->cycle_times().samples_ms;
     cycle.insert(cycle.end(), s.begin(), s.end());
@@ -257,6 +260,8 @@ Report run_mission(const RunOptions& opt) {
   r["failure_stage"] = score.failure_stage ? json(*score.failure_stage) : json();
   r["bytes_sent"] = bytes;
   r["vlm_calls"] = calls;
+  r["vlm_fallbacks"] = fallbacks;        // replies replaced by the built-in reasoner's
+  r["vlm_invalid_replies"] = invalid;    // replies that failed validation (before retry)
   r["reasoning_time_s"] = reasoning;
   std::sort(cycle.begin(), cycle.end());
   auto pct = [&](double q) { return cycle.empty() ? 0.0 : cycle[std::min(cycle.size() - 1, static_cast<size_t>(q * cycle.size()))]; };

@@ -21,6 +21,7 @@ struct RunOptions {
   onboard::Ablations ablations;
   std::string reasoner = "builtin";  // builtin | http | replay
   std::string vlm_url, vlm_model, vlm_key_file, replay_file, record_file;
+  std::string bbox_format = "pixels";  // http: pixels | pixels_resized | norm1000
   double reasoning_latency_s = 2.0;  // mean modelled latency per call (builtin)
   double link_latency_s = 0.05;
   double link_loss = 0.0;
