@@ -21,7 +21,7 @@ constexpr std::array kClasses = {
     ObjectClass{"cup", "cup", {0, 255, 255}, 0.85, 0.12, true, K::Item, "Kitchen"},
     ObjectClass{"refrigerator", "fridge", {0, 128, 255}, 1.8, 1.8, false, K::Furniture, "Kitchen"},
     ObjectClass{"stove", "stove", {255, 64, 64}, 0.9, 0.9, false, K::Furniture, "Kitchen"},
-    ObjectClass{"sink", "sink", {0, 255, 128}, 0.9, 0.9, false, K::Fixture, "Bathroom"},
+    ObjectClass{"sink", "sink", {0, 255, 128}, 0.9, 0.9, false, K::Fixture, ""},
     ObjectClass{"toilet", "toilet", {255, 255, 0}, 0.45, 0.45, false, K::Fixture, "Toilet"},
     ObjectClass{"bathtub", "bathtub", {0, 160, 160}, 0.55, 0.55, false, K::Fixture, "Bathroom"},
     ObjectClass{"wardrobe", "wardrobe", {160, 0, 160}, 2.0, 2.0, false, K::Furniture, "Bedroom"},

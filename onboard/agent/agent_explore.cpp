@@ -32,7 +32,6 @@ std::vector<Candidate> Agent::current_candidates() {
   rooms_ = segment_rooms(map, cfg_.rooms);
   attach_descriptions(map, rooms_, scenes_);
   auto local = extract_geometric_candidates(map, rooms_, cfg_.candidates);
-  if (local.empty()) local = frontier_candidates(map, cfg_.candidates);
   for (auto& c : local) c.source_robot = cfg_.self.id;
   std::vector<Candidate> received;
   for (const auto& [id, m] : team_)
@@ -53,16 +52,28 @@ std::vector<Candidate> Agent::current_candidates() {
   const double t = now_s();
   blacklist_.erase(std::remove_if(blacklist_.begin(), blacklist_.end(), [&](const auto& b) { return b.second < t; }),
                    blacklist_.end());
-  std::vector<Candidate> kept;
-  for (auto& c : all) {
-    if (!cfg_.geofence.contains(c.position)) continue;
-    if (map.at_world(c.position.x, c.position.y) == Cell::Occupied) continue;
-    bool black = false;
-    for (const auto& b : blacklist_) black = black || dist(b.first, c.position) < 1.0;
-    if (black) continue;
+  auto usable = [&](const Candidate& c) {
+    if (!cfg_.geofence.contains(c.position)) return false;
+    if (map.at_world(c.position.x, c.position.y) == Cell::Occupied) return false;
+    for (const auto& b : blacklist_)
+      if (dist(b.first, c.position) < 1.0) return false;
     // Stale cues (all around already explored) are not worth a trip.
-    if (expected_coverage(map, c.position, kCoverageRadius) < 1.0) continue;
-    kept.push_back(c);
+    return expected_coverage(map, c.position, kCoverageRadius) >= 1.0;
+  };
+  std::vector<Candidate> kept;
+  for (auto& c : all)
+    if (usable(c)) kept.push_back(c);
+  // Room boundaries miss open ends (a corridor running into the unknown):
+  // with fewer cues than robots, the frontiers of the map join in.
+  if (kept.size() < cfg_.team.size()) {
+    for (auto& f : frontier_candidates(map, cfg_.candidates)) {
+      if (!usable(f)) continue;
+      bool near = false;
+      for (const auto& k : kept) near = near || dist(k.position, f.position) < cfg_.candidates.tau_m;
+      if (near) continue;
+      f.source_robot = cfg_.self.id;
+      kept.push_back(f);
+    }
   }
   std::sort(kept.begin(), kept.end(), [](const Candidate& a, const Candidate& b) {
     return a.position.x != b.position.x ? a.position.x < b.position.x : a.position.y < b.position.y;
@@ -93,6 +104,11 @@ void Agent::explore_tick() {
     if (st == MotionStatus::Failed || st == MotionStatus::Moving) {
       blacklist_.emplace_back(goal_->position, t + kBlacklistS);
       motion_.stop();
+    } else if (goal_->semantic && goal_->label.rfind("room ", 0) == 0 && goal_->room_id >= 0) {
+      // Arrived in the task-relevant room: entered, and labelled as chosen.
+      const auto here = mapper_->grid().to_cell(pose_.x, pose_.y);
+      if (classified_rooms_.label_at(mapper_->grid(), here) == goal_->room_id)
+        record_discovery(goal_->label.substr(5), true, {pose_.x, pose_.y});
     }
     goal_.reset();
     link_.publish(GoalMsg{false, {}});

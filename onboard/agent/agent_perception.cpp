@@ -29,12 +29,26 @@ std::set<int> team_ids(const std::vector<RobotDescription>& team) {
 // Vocabulary words a scene statement mentions, for the room classifier's
 // object list.
 std::vector<std::string> mentioned_objects(const std::string& text) {
-  std::vector<std::string> out;
+  // Longest labels first, each match blanked out, whole words only: "hospital
+  // bed" is not also a bed, "medical cart" not a car.
+  std::vector<const hal::ObjectClass*> classes;
+  for (const auto& c : hal::object_classes()) classes.push_back(&c);
+  std::sort(classes.begin(), classes.end(), [](auto* a, auto* b) { return a->label.size() > b->label.size(); });
   std::string low = text;
   std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return std::tolower(c); });
-  for (const auto& c : hal::object_classes()) {
-    const std::string label(c.label);
-    if (low.find(label) != std::string::npos) out.emplace_back(c.name);
+  auto boundary = [&](size_t i) { return i >= low.size() || !std::isalpha(static_cast<unsigned char>(low[i])); };
+  std::vector<std::string> out;
+  for (const auto* c : classes) {
+    const std::string label(c->label);
+    for (size_t at = low.find(label); at != std::string::npos; at = low.find(label, at + 1)) {
+      const size_t end = at + label.size();
+      // Plurals count ("two chairs").
+      const size_t word_end = (end < low.size() && low[end] == 's') ? end + 1 : end;
+      if ((at == 0 || boundary(at - 1)) && boundary(word_end)) {
+        out.emplace_back(c->name);
+        std::fill(low.begin() + at, low.begin() + end, ' ');
+      }
+    }
   }
   return out;
 }
@@ -60,7 +74,9 @@ void Agent::perception_tick() {
   }
   if (t - last_summary_s_ >= cfg_.summary_period_s && !in_flight("summary")) {
     last_summary_s_ = t;
-    TaskSummaryRequest s{cfg_.self.id, mission_, history_.entries(), snap->images};
+    // The scene description d_{i,t}: what this panorama shows, so no history
+    // (a history line would put every found target into every room).
+    TaskSummaryRequest s{cfg_.self.id, mission_, {}, snap->images};
     submit(make_request(cfg_.self.id, s), Pending{PromptType::TaskSummary, "summary", -1, snap});
   }
 }
@@ -108,6 +124,24 @@ void Agent::on_grounding(const Pending& p, const Json& reply) {
   record_discovery(p.object, false, g.position);
   count_step("execute");
   set_mode(job_ ? Mode::Assist : Mode::Explore);
+  if (job_) return;
+  // Execute: p* = p^a, go to the target (into the place that holds it, where
+  // the scene description and the room label will come from).
+  const hal::Vec2 here{pose_.x, pose_.y};
+  const double d = std::hypot(g.position.x - here.x, g.position.y - here.y);
+  if (d < 1.5) return;
+  const double k = (d - 1.0) / d;
+  Candidate c;
+  c.raw = g.position;
+  c.position = {here.x + k * (g.position.x - here.x), here.y + k * (g.position.y - here.y)};
+  c.semantic = true;
+  c.label = p.object;
+  if (motion_.go_to(mapper_->grid(), pose_, c.position, 0.6)) {
+    goal_ = c;
+    goal_started_s_ = now_s();
+    link_.publish(GoalMsg{true, c.position});
+    set_mode(Mode::Execute);
+  }
 }
 
 Agent::DoorRecord* Agent::find_door(hal::Vec2 p) {
@@ -230,6 +264,7 @@ void Agent::on_room_classification(const Json& reply) {
   for (const auto& res : r.value->results) {
     const int id = std::atoi(res.id.c_str());
     room_types_[id] = res.area_type;
+    trace(cfg_.self.id, now_s(), "room %d: %s (%s)", id, res.area_type.c_str(), res.description.c_str());
     for (auto& room : classified_rooms_.rooms)
       if (room.id == id) room.area_type = res.area_type;
     ps.explored_rooms.emplace_back(id, res.description + " (" + res.area_type + ")");
@@ -242,8 +277,12 @@ void Agent::on_place_selection(const Json& reply) {
   PlaceSelectionRequest offered;
   for (const auto& [id, type] : room_types_) offered.explored_rooms.emplace_back(id, type);
   auto r = parse_place_selection(reply, offered);
-  if (!r.ok() || r.value->action != 1) return;
+  if (!r.ok() || r.value->action != 1) {
+    trace(cfg_.self.id, now_s(), "place selection: %s", r.ok() ? "nothing relevant" : r.error.c_str());
+    return;
+  }
   const int room = r.value->id;
+  trace(cfg_.self.id, now_s(), "place selection: room %d", room);
   const RoomRegion* region = nullptr;
   for (const auto& rr : classified_rooms_.rooms)
     if (rr.id == room) region = &rr;
@@ -294,6 +333,7 @@ void Agent::termination_tick() {
 
 void Agent::on_termination(const Json& reply) {
   auto r = parse_termination(reply);
+  trace(cfg_.self.id, now_s(), "termination: %s", r.ok() ? (r.value->task_over ? "over" : r.value->reason.c_str()) : r.error.c_str());
   if (!r.ok() || !r.value->task_over) return;
   link_.publish(TerminationMsg{r.value->reason});
   history_.add(cfg_.self.id, "mission over: " + r.value->reason);

@@ -12,7 +12,7 @@
 namespace dvlc::onboard {
 
 struct RoomSegConfig {
-  double door_width = 1.2;   // passages narrower than this split regions (m)
+  double door_width = 1.5;   // passages narrower than this split regions (m)
   double min_room_area = 3.0;  // m^2; smaller blobs are not rooms
 };
 

@@ -10,6 +10,10 @@
 
 namespace dvlc::onboard {
 
+// A scene summary names what is near (what the room holds), not the far
+// objects glimpsed through a doorway: a blob must be this big.
+constexpr int kSummaryMinPixels = 250;
+
 namespace {
 
 constexpr size_t kSummaryWords = 60;
@@ -72,7 +76,7 @@ TaskSummaryReply builtin_task_summary(const TaskSummaryRequest& r) {
   for (size_t i = 0; i < r.images.size() && i < 4; ++i) {
     if (r.images[i].empty()) continue;
     std::vector<std::string> labels;
-    for (const auto& b : find_colour_blobs(r.images[i], kVerifyMinPixels)) {
+    for (const auto& b : find_colour_blobs(r.images[i], kSummaryMinPixels)) {
       const std::string l = b.cls ? class_label(b.cls->name) : b.name;
       if (l == "door handle" || std::find(labels.begin(), labels.end(), l) != labels.end()) continue;
       labels.push_back(l);

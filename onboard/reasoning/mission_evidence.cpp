@@ -93,13 +93,16 @@ MissionEvidence read_evidence(const std::vector<HistoryEntry>& history) {
   MissionEvidence ev;
   for (const auto& h : history) {
     const auto f = parse_statement(h.statement);
+    // "found room Toilet": a word that names both an object and a place
+    // ("toilet") names the place when the statement says it is a room.
+    const auto words = tokenize(h.statement);
+    const bool says_room = has(words, "room");
     switch (f.kind) {
       case StatementKind::Found:
         for (const auto& m : f.mentions) {
-          if (m.kind == TargetKind::Object) ev.objects_found[m.object_class]++;
           if (m.kind == TargetKind::Room) ev.rooms_found.insert(m.room_type);
-          // "found toilet": the toilet stands for its room as well.
-          if (m.kind == TargetKind::Object && !m.room_type.empty()) ev.rooms_found.insert(m.room_type);
+          else if (says_room && !m.room_type.empty()) ev.rooms_found.insert(m.room_type);
+          else if (m.kind == TargetKind::Object) ev.objects_found[m.object_class]++;
         }
         break;
       case StatementKind::Opened:
@@ -128,9 +131,11 @@ bool target_satisfied(const TaskTarget& t, const MissionEvidence& ev) {
     case TargetKind::Door:
       return ev.doors_opened > 0 || ev.infeasible.count("open_door") > 0;
     case TargetKind::Room:
-      return ev.rooms_found.count(t.room_type) > 0 || (!t.object_class.empty() && ev.object_found(t.object_class));
+      // A place is found when a robot has entered it and labelled it: the
+      // object that stands for it (a toilet for a restroom) is not enough.
+      return ev.rooms_found.count(t.room_type) > 0;
     case TargetKind::Object: {
-      const bool found = ev.object_found(t.object_class) || (!t.room_type.empty() && ev.rooms_found.count(t.room_type));
+      const bool found = ev.object_found(t.object_class);
       if (!found) return false;
       if (!t.operate()) return true;
       return ev.operated.count({t.operation, t.object_class}) > 0 || ev.infeasible.count(t.operation) > 0;
