@@ -6,7 +6,7 @@ PACKAGES := $(shell grep -v '^\#' tools/debian-packages.txt)
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 CTEST_ARGS ?=
 
-.PHONY: deps build demo test test-asan fuzz install clean bench
+.PHONY: deps build demo test test-asan fuzz install clean bench e2e
 
 # Install the Debian packages that are missing (apt-get update first).
 deps:
@@ -27,7 +27,12 @@ demo: build
 	$(BUILD)/bin/dvlc demo --out out/demo
 
 test: build
-	cd $(BUILD) && ctest -LE 'bench' --output-on-failure -j$(JOBS) $(CTEST_ARGS)
+	cd $(BUILD) && ctest -LE 'bench|e2e' --output-on-failure -j$(JOBS) $(CTEST_ARGS)
+
+# The end-to-end HTTP missions (a live run, its replay): long, and sensitive to
+# machine load; not part of `make test`.
+e2e: build
+	cd $(BUILD) && ctest -L e2e --output-on-failure
 
 bench: build
 	cd $(BUILD) && ctest -L bench --output-on-failure -V

@@ -57,7 +57,7 @@ struct AgentConfig {
   double allocation_timeout_s = 30.0;  // followers proceed without an accepted plan
   int max_allocation_rounds = 3;
   double teammate_silence_s = 3.0;     // a silent teammate is presumed lost
-  double lidar_min_period_s = 0.25;    // map insertion rate limit
+  double lidar_min_period_s = 0.2;     // map insertion rate limit
   int max_history = 64;                // bounded task history
 };
 

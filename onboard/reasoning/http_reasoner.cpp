@@ -302,7 +302,13 @@ std::optional<ReasonerReply> HttpReasoner::poll(Ticket ticket) {
   auto it = impl_->jobs.find(ticket);
   if (it == impl_->jobs.end()) return std::nullopt;
   auto job = it->second;
-  if (config_.virtual_clock) {
+  if (config_.virtual_clock && config_.modelled_latency_s > 0) {
+    const hal::Duration modelled = hal::from_seconds(config_.modelled_latency_s);
+    if (clock_.now() - job->submit_sim < modelled) return std::nullopt;
+    impl_->done_cv.wait(lk, [&] { return job->done || impl_->stop.load(); });
+    if (!job->done) return std::nullopt;
+    job->reply.latency = modelled;
+  } else if (config_.virtual_clock) {
     const hal::Duration sim_elapsed = clock_.now() - job->submit_sim;
     if (!job->done) {
       const auto wall_elapsed = std::chrono::duration_cast<hal::Duration>(SteadyClock::now() - job->submit_wall);

@@ -52,6 +52,10 @@ struct HttpReasonerConfig {
   double temperature = 0.0;
   int max_tokens = 1024;
   bool virtual_clock = false;
+  // With virtual_clock: > 0 hands every reply out after this many sim seconds
+  // (a deterministic run whatever the machine's load); 0 uses the measured
+  // latency.
+  double modelled_latency_s = 0;
 };
 
 struct HttpStats {

@@ -60,6 +60,8 @@ void add_options(CLI::App* c, RunArgs& a) {
   c->add_option("--record", a.opt.record_file, "write a JSONL transcript of every reasoner call");
   c->add_option("--replay", a.opt.replay_file, "answer from a recorded transcript");
   c->add_option("--latency", a.opt.reasoning_latency_s, "mean modelled reasoning latency per call (s)");
+  c->add_option("--http-latency", a.opt.http_latency_s,
+                "hand HTTP replies out after this many sim seconds (deterministic); default: measured latency");
   c->add_option("--link-latency", a.opt.link_latency_s, "team link latency (s)");
   c->add_option("--link-loss", a.opt.link_loss, "team message loss probability");
   c->add_flag("--no-capability-awareness", a.opt.ablations.no_capability_awareness, "ablation");

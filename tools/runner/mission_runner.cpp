@@ -132,6 +132,11 @@ Report run_mission(const RunOptions& opt) {
     if (!me) throw std::runtime_error(fmt::format("scenario robot {} is not in the team file {}", start.id, team_file));
     const bool drone = me->description.robot_type == "drone";
     auto scfg = sim::SimRobotConfig::for_type(start.id, drone ? sim::BodyType::Drone : sim::BodyType::MobileManipulator);
+    // The mission's LiDAR: 16 rings at a 0.4 degree step, 4 sweeps a second
+    // (the agent maps every sweep; a 0.1 m grid needs no finer step).
+    scfg.lidar.columns = 900;
+    scfg.lidar_rate_hz = 4.0;
+    scfg.lidar.dropout_rate = 0.01;
     if (drone) {
       scfg.drone.max_speed = me->max_speed;
       scfg.drone.max_accel = me->max_accel;

@@ -23,6 +23,7 @@ struct RunOptions {
   std::string vlm_url, vlm_model, vlm_key_file, replay_file, record_file;
   std::string bbox_format = "pixels";  // http: pixels | pixels_resized | norm1000
   double reasoning_latency_s = 2.0;  // mean modelled latency per call (builtin)
+  double http_latency_s = 0;         // > 0: HTTP replies after this sim time (deterministic)
   double link_latency_s = 0.05;
   double link_loss = 0.0;
   std::string out_dir;               // "" = write nothing

@@ -100,6 +100,7 @@ std::unique_ptr<onboard::Reasoner> make_reasoner(const RunOptions& opt, int robo
     cfg.model = opt.vlm_model.empty() ? "dvlc-builtin" : opt.vlm_model;
     cfg.api_key_file = opt.vlm_key_file;
     cfg.virtual_clock = true;
+    cfg.modelled_latency_s = opt.http_latency_s;
     auto f = onboard::bbox_format_from_name(opt.bbox_format);
     if (!f) throw std::runtime_error("--bbox-format must be pixels, pixels_resized or norm1000, not '" + opt.bbox_format + "'");
     cfg.bbox_format = *f;

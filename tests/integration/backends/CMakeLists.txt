@@ -14,5 +14,5 @@ if(TARGET dvlc)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_home_http.sh $<TARGET_FILE:dvlc> ${CMAKE_CURRENT_BINARY_DIR}/e2e_faults
             --fault-malformed 0.1 --fault-out-of-range 0.1 --seed 7)
   set_tests_properties(backends_e2e_home_http backends_e2e_home_http_faults PROPERTIES
-    LABELS integration TIMEOUT 1200 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    LABELS "integration;e2e" TIMEOUT 1200 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()
