@@ -101,8 +101,10 @@ void Agent::explore_tick() {
   if (goal_) {
     const auto st = motion_.status();
     if (st == MotionStatus::Moving && t - goal_started_s_ < cfg_.goal_timeout_s) return;
+    // A cue once reached (or given up) is not offered again for a while:
+    // what it promised is seen from there, or cannot be seen at all.
+    blacklist_.emplace_back(goal_->position, t + kBlacklistS);
     if (st == MotionStatus::Failed || st == MotionStatus::Moving) {
-      blacklist_.emplace_back(goal_->position, t + kBlacklistS);
       motion_.stop();
     } else if (goal_->semantic && goal_->label.rfind("room ", 0) == 0 && goal_->room_id >= 0) {
       // Arrived in the task-relevant room: entered, and labelled as chosen.
