@@ -32,7 +32,7 @@ if [ -z "$url" ]; then
 fi
 echo "e2e: vlm-serve at $url ${faults[*]:-}"
 
-"$dvlc" run --scenario home --reasoner http --vlm-url "$url" --http-latency 2 --record "$out/live/transcript.jsonl" \
+"$dvlc" run --scenario home --reasoner http --vlm-url "$url" --record "$out/live/transcript.jsonl" \
   --out "$out/live" --no-pictures --quiet
 "$dvlc" run --scenario home --reasoner replay --replay "$out/live/transcript.jsonl" \
   --out "$out/replay" --no-pictures --quiet
