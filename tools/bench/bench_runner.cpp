@@ -11,6 +11,7 @@
 
 #include "onboard/daemon/team_config.hpp"
 #include "sim_hal/world/scenario_loader.hpp"
+#include "tools/bench/bench_plots.hpp"
 #include "tools/bench/bench_table.hpp"
 #include "tools/bench/lower_bound.hpp"
 
@@ -98,9 +99,10 @@ int run_bench(const BenchOptions& opt) {
     bool ok = write_file(dir / "results.json", results.dump(2) + "\n");
     ok = write_file(dir / "results.csv", format_table_csv(table)) && ok;
     ok = write_file(dir / "results.md", format_table_markdown(table, timing)) && ok;
+    ok = write_bench_plots(table, opt.out_dir) && ok;
     std::cout << format_table_text(table) << "\nTiming (wall clock, not part of the comparison):\n"
               << format_timing_text(timing)
-              << fmt::format("\nwrote {0}/results.json, {0}/results.csv, {0}/results.md; trials in {0}/trials/\n", opt.out_dir);
+              << fmt::format("\nwrote {0}/results.json, {0}/results.csv, {0}/results.md, {0}/plot_*.svg; trials in {0}/trials/\n", opt.out_dir);
     if (!ok) {
       std::cerr << "dvlc bench: could not write the results in " << opt.out_dir << "\n";
       return 1;

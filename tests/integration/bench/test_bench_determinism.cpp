@@ -68,5 +68,6 @@ TEST(BenchDeterminism, SameCommandSameTable) {
   EXPECT_EQ(a["table"], b["table"]) << a["table"].dump(1) << "\n" << b["table"].dump(1);
   EXPECT_TRUE(fs::exists(dir / "a" / "results.csv"));
   EXPECT_TRUE(fs::exists(dir / "a" / "results.md"));
+  EXPECT_TRUE(fs::exists(dir / "a" / "plot_completion_time.svg"));
   fs::remove_all(dir);
 }
