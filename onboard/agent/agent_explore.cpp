@@ -104,6 +104,12 @@ void Agent::explore_tick() {
     // A cue once reached (or given up) is not offered again for a while:
     // what it promised is seen from there, or cannot be seen at all.
     blacklist_.emplace_back(goal_->position, t + kBlacklistS);
+    if (st == MotionStatus::Arrived && goal_->semantic) {
+      // At a target: describe this place now, and label the rooms once the
+      // description is in (the room that holds the target gets its label).
+      last_summary_s_ = -1e9;
+      last_rooms_s_ = t - cfg_.room_update_period_s + 4.0;
+    }
     if (st == MotionStatus::Failed || st == MotionStatus::Moving) {
       motion_.stop();
     } else if (goal_->semantic && goal_->label.rfind("room ", 0) == 0 && goal_->room_id >= 0) {
