@@ -5,7 +5,6 @@
 // task-relevant room choice; the termination check against the original
 // instruction and all robots' evidence.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <set>
 
@@ -228,7 +227,6 @@ void Agent::rooms_tick() {
   const double t = now_s();
   if (t - last_rooms_s_ < cfg_.room_update_period_s || in_flight("rooms") || in_flight("place")) return;
   last_rooms_s_ = t;
-  const auto t0 = std::chrono::steady_clock::now();
   rooms_ = segment_rooms(mapper_->grid(), cfg_.rooms);
   attach_descriptions(mapper_->grid(), rooms_, scenes_);
   room_types_.clear();
@@ -246,7 +244,6 @@ void Agent::rooms_tick() {
     }
     req.areas.push_back(a);
   }
-  (void)t0;
   if (req.areas.empty()) return;
   classified_ = req;
   classified_rooms_ = rooms_;

@@ -1,12 +1,8 @@
 #include "onboard/agent/task_history.hpp"
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
-#include <cstdlib>
-#include <string>
 
-#include "onboard/agent/agent_events.hpp"
 
 namespace dvlc::onboard {
 
@@ -40,39 +36,5 @@ std::string found_statement(const std::string& target, bool is_room, hal::Vec2 p
   return buf;
 }
 
-const char* to_string(AgentEventKind k) {
-  switch (k) {
-    case AgentEventKind::Mode: return "mode";
-    case AgentEventKind::Decision: return "decision";
-    case AgentEventKind::Discovery: return "discovery";
-    case AgentEventKind::AssistRequest: return "assist_request";
-    case AgentEventKind::AssistAccept: return "assist_accept";
-    case AgentEventKind::AssistDone: return "assist_done";
-    case AgentEventKind::DoorOpened: return "door_opened";
-    case AgentEventKind::Termination: return "termination";
-    case AgentEventKind::Fallback: return "fallback";
-  }
-  return "?";
-}
-
 }  // namespace dvlc::onboard
 
-namespace dvlc::onboard {
-
-bool trace_enabled(int robot) {
-  static const char* v = std::getenv("DVLC_TRACE");
-  if (!v) return false;
-  return std::string(v) == "all" || std::atoi(v) == robot;
-}
-
-void trace(int robot, double t_s, const char* fmt, ...) {
-  if (!trace_enabled(robot)) return;
-  std::fprintf(stderr, "[%7.2f r%d] ", t_s, robot);
-  va_list ap;
-  va_start(ap, fmt);
-  std::vfprintf(stderr, fmt, ap);
-  va_end(ap);
-  std::fputc('\n', stderr);
-}
-
-}  // namespace dvlc::onboard
