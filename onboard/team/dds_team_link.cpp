@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <random>
@@ -92,6 +93,15 @@ TeamTopic topic_of(const TeamMessage& m) {
     TeamTopic operator()(const AssistRequestMsg&) const { return TeamTopic::Assistance; }
     TeamTopic operator()(const AssistAcceptMsg&) const { return TeamTopic::Assistance; }
     TeamTopic operator()(const AssistDoneMsg&) const { return TeamTopic::Assistance; }
+    // An authenticated message travels on its inner message's topic (same QoS).
+    TeamTopic operator()(const SealedMsg& s) const {
+      using T = TeamTopic;
+      static constexpr T kByKind[] = {T::Mission,    T::Allocation, T::Allocation, T::Allocation, T::State,
+                                      T::Map,        T::Candidates, T::Goal,       T::Statements, T::Statements,
+                                      T::Assistance, T::Assistance, T::Assistance, T::Mission};
+      static_assert(std::size(kByKind) + 1 == std::variant_size_v<TeamMessage>);
+      return s.kind < std::size(kByKind) ? kByKind[s.kind] : T::Mission;
+    }
   };
   return std::visit(V{}, m);
 }

@@ -86,10 +86,18 @@ struct AssistDoneMsg {
 struct TerminationMsg {
   std::string reason;
 };
+// An authenticated message (onboard/team/authenticated_team_link.hpp): the
+// bytes of an auth envelope (sender, sequence, time, the encoded inner message,
+// HMAC-SHA256). `kind` is the inner message's alternative index, for routing
+// only (the DDS topic); the envelope repeats it under the MAC.
+struct SealedMsg {
+  uint8_t kind = 0;
+  std::vector<uint8_t> bytes;
+};
 
 using TeamMessage = std::variant<MissionMsg, AllocationProposal, AllocationReview, AllocationAccepted, RobotStateMsg,
                                  MapDeltaMsg, CandidatesMsg, GoalMsg, SceneMsg, DiscoveryMsg, AssistRequestMsg,
-                                 AssistAcceptMsg, AssistDoneMsg, TerminationMsg>;
+                                 AssistAcceptMsg, AssistDoneMsg, TerminationMsg, SealedMsg>;
 
 const char* message_kind(const TeamMessage& m);
 

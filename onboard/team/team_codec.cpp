@@ -54,6 +54,7 @@ struct Encoder {
     return {{"k", "done"}, {"id", m.request_id}, {"q", m.requester}, {"s", m.success}};
   }
   json operator()(const TerminationMsg& m) const { return {{"k", "over"}, {"r", m.reason}}; }
+  json operator()(const SealedMsg& m) const { return {{"k", "sealed"}, {"n", m.kind}, {"b", json::binary(m.bytes)}}; }
 };
 
 TeamMessage decode_json(const json& j) {
@@ -100,6 +101,11 @@ TeamMessage decode_json(const json& j) {
   if (k == "accept") return AssistAcceptMsg{j.at("id").get<uint32_t>(), j.at("q").get<int>()};
   if (k == "done") return AssistDoneMsg{j.at("id").get<uint32_t>(), j.at("q").get<int>(), j.at("s").get<bool>()};
   if (k == "over") return TerminationMsg{j.at("r").get<std::string>()};
+  if (k == "sealed") {
+    const auto kind = j.at("n").get<uint32_t>();
+    if (kind >= TeamMessage(SealedMsg{}).index()) throw std::runtime_error("sealed: inner kind out of range");
+    return SealedMsg{static_cast<uint8_t>(kind), j.at("b").get_binary()};
+  }
   throw std::runtime_error("unknown message kind '" + k + "'");
 }
 
@@ -156,7 +162,7 @@ size_t encoded_size(const TeamMessage& msg) { return encode_message(msg).size();
 const char* message_kind(const TeamMessage& m) {
   static constexpr const char* kNames[] = {"mission", "proposal", "review",  "accepted", "state",
                                            "map",     "candidates", "goal",  "scene",    "discovery",
-                                           "assist_request", "assist_accept", "assist_done", "termination"};
+                                           "assist_request", "assist_accept", "assist_done", "termination", "sealed"};
   return kNames[m.index()];
 }
 
