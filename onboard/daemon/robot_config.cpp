@@ -14,6 +14,7 @@
 #include "onboard/daemon/config_reader.hpp"
 #include "onboard/daemon/robot_config_parts.hpp"
 #include "onboard/reasoning/prompt_library.hpp"
+#include "onboard/team/auth_envelope.hpp"
 
 namespace dvlc::onboard {
 
@@ -23,7 +24,7 @@ namespace {
 
 const std::vector<std::string> kTopKeys{"id",          "name",     "hal", "team",    "sim",    "state_dir",
                                         "prompts_dir", "reasoner", "can", "sensors", "limits", "agent"};
-const std::vector<std::string> kTeamKeys{"file", "dds_domain", "cyclonedds_config"};
+const std::vector<std::string> kTeamKeys{"file", "dds_domain", "cyclonedds_config", "fleet_key_file"};
 const std::vector<std::string> kSimKeys{"dds_domain", "world_timeout_s"};
 const std::vector<std::string> kReasonerKeys{"backend",          "base_url",    "model",      "api_key_file",
                                              "connect_timeout_ms", "total_timeout_ms", "max_retries",
@@ -99,6 +100,10 @@ struct Parser {
         r.error(t["cyclonedds_config"], "team.cyclonedds_config",
                 c().team.cyclonedds_config + " does not exist (config/cyclonedds.xml for loopback, "
                                              "config/cyclonedds-hosts.xml for separate hosts)");
+      bool kres = false;  // the fleet key (authenticated team messages); default: the team file's
+      c().team.fleet_key_file = path_of(t, "fleet_key_file", "team.fleet_key_file", kres);
+      if (kres && !c().team.fleet_key_file.empty())
+        if (auto k = read_fleet_key(c().team.fleet_key_file); !k.ok()) r.error(t["fleet_key_file"], "team.fleet_key_file", k.error);
     }
     if (c().team.file.empty()) {
       for (const fs::path& p : {base_dir / "team.yaml", base_dir / ".." / "team.yaml"})
@@ -115,6 +120,7 @@ struct Parser {
     }
     auto tr = load_team_config(c().team.file);
     res.team = tr.team;
+    if (c().team.fleet_key_file.empty()) c().team.fleet_key_file = tr.team.fleet_key_file;
     if (!tr.ok()) {
       for (auto& e : tr.errors) res.errors.push_back(std::move(e));
       return;

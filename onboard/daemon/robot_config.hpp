@@ -9,7 +9,7 @@
 //   id: 0                      # robot id in the team file (required)
 //   name: drone0               # for logs and the state folder (default robot<ID>)
 //   hal: sim | hardware        # (required)
-//   team: {file, dds_domain, cyclonedds_config}
+//   team: {file, dds_domain, cyclonedds_config, fleet_key_file}
 //   sim: {dds_domain, world_timeout_s}            # hal: sim only
 //   state_dir: ${STATE_DIRECTORY:-/var/lib/dvlc}/drone0
 //   prompts_dir: ../../prompts
@@ -46,6 +46,7 @@ struct TeamLinkSettings {
   std::string file;               // team.yaml (resolved path)
   int dds_domain = 0;
   std::string cyclonedds_config;  // "" = Cyclone's defaults
+  std::string fleet_key_file;     // "" = the team file's; both "" = unauthenticated
 };
 
 struct SimSettings {

@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include "onboard/team/auth_envelope.hpp"
+
 namespace dvlc::onboard {
 
 namespace {
@@ -70,9 +72,17 @@ TeamConfigResult parse_team_config(const std::string& text, const std::string& f
   }
   for (const auto& kv : root) {
     const auto k = kv.first.as<std::string>();
-    if (k != "leader" && k != "robots") c.error(kv.first, k, "unknown key (valid: leader, robots)");
+    if (k != "leader" && k != "robots" && k != "fleet_key_file")
+      c.error(kv.first, k, "unknown key (valid: leader, robots, fleet_key_file)");
   }
   read(c, root, "leader", "", res.team.leader, false);
+  // Optional: team messages authenticated with this key (relative to the file's folder).
+  if (read(c, root, "fleet_key_file", "", res.team.fleet_key_file, false) && !res.team.fleet_key_file.empty()) {
+    std::filesystem::path p(res.team.fleet_key_file);
+    if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
+    res.team.fleet_key_file = p.lexically_normal().string();
+    if (auto k = read_fleet_key(res.team.fleet_key_file); !k.ok()) c.error(root["fleet_key_file"], "fleet_key_file", k.error);
+  }
   const YAML::Node robots = root["robots"];
   if (!robots || !robots.IsSequence()) {
     c.error(root, "robots", "missing or not a list");

@@ -20,6 +20,7 @@ struct TeamConfig {
   int leader = 0;
   std::vector<TeamMember> robots;
   std::string file;
+  std::string fleet_key_file;  // "" = team messages not authenticated (onboard/team/authenticated_team_link.hpp)
   std::vector<RobotDescription> descriptions() const;
   const TeamMember* find(int id) const;
 };
