@@ -6,6 +6,17 @@ RecordingReasoner::RecordingReasoner(std::unique_ptr<Reasoner> inner, std::share
                                      std::shared_ptr<const PromptLibrary> prompts, const hal::Clock& clock)
     : inner_(std::move(inner)), writer_(std::move(writer)), prompts_(std::move(prompts)), clock_(clock) {}
 
+RecordingReasoner::~RecordingReasoner() {
+  // In ticket order, which is submit order.
+  for (auto& [t, e] : open_) {
+    e.status = "unanswered";
+    e.latency = clock_.now() - hal::from_seconds(e.t_submit_s);
+    if (writer_) writer_->write(std::move(e));
+    ++recorded_;
+  }
+  open_.clear();
+}
+
 Ticket RecordingReasoner::submit(ReasonerRequest request) {
   TranscriptEntry e;
   e.robot = request.robot_id;

@@ -1,8 +1,9 @@
 #pragma once
 // A Reasoner wrapper that writes one transcript line (transcript.hpp) per
-// call of the reasoner it wraps: when the reply is handed out, or when the
-// call is cancelled (so that a replay consumes the same calls in the same
-// order). Placed under the ValidatingReasoner, it records what the model
+// call of the reasoner it wraps: when the reply is handed out, when the
+// call is cancelled, or, for a call still waiting for its reply when the
+// recorder is destroyed (the mission ended first), as "unanswered" (so that a
+// replay consumes the same calls and leaves the same ones unanswered). Placed under the ValidatingReasoner, it records what the model
 // actually said, malformed replies included; replaying such a transcript
 // through the same validator reproduces the retries and fallbacks too.
 #include <map>
@@ -21,6 +22,9 @@ class RecordingReasoner final : public Reasoner {
   // prompts may be null (no prompt hash recorded).
   RecordingReasoner(std::unique_ptr<Reasoner> inner, std::shared_ptr<TranscriptWriter> writer,
                     std::shared_ptr<const PromptLibrary> prompts, const hal::Clock& clock);
+  ~RecordingReasoner() override;  // writes the calls still open as "unanswered"
+  RecordingReasoner(const RecordingReasoner&) = delete;
+  RecordingReasoner& operator=(const RecordingReasoner&) = delete;
   Ticket submit(ReasonerRequest request) override;
   std::optional<ReasonerReply> poll(Ticket ticket) override;
   void cancel(Ticket ticket) override;

@@ -64,9 +64,10 @@ ReplayReasoner::Pending ReplayReasoner::lookup(const ReasonerRequest& q) {
              "scenario, seed, team or build";
     return p;
   }
-  // A call cancelled in the recording was never answered there: it stays
-  // unanswered here too (the agent cancels it at the same moment).
-  p.never = e->status == "cancelled";
+  // A call cancelled in the recording, or still waiting for its reply when
+  // the recorded run ended, was never answered there: it stays unanswered
+  // here too (the agent cancels it, or the run ends, at the same moment).
+  p.never = e->status == "cancelled" || e->status == "unanswered";
   p.reply.ok = e->status == "ok";
   p.reply.reply = e->reply;
   p.reply.error = e->error;

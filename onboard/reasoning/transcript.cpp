@@ -63,7 +63,8 @@ std::optional<TranscriptEntry> transcript_entry_from_json(const Json& j, std::st
   e.robot = j["robot"].get<int>();
   e.key = j["request_key"].get<std::string>();
   e.status = j["status"].get<std::string>();
-  if (e.status != "ok" && e.status != "error" && e.status != "cancelled") return fail("bad status '" + e.status + "'");
+  if (e.status != "ok" && e.status != "error" && e.status != "cancelled" && e.status != "unanswered")
+    return fail("bad status '" + e.status + "' (ok, error, cancelled or unanswered)");
   e.seq = j.value("seq", uint64_t{0});
   e.manipulator_variant = j.value("manipulator_variant", false);
   e.camera = j.value("camera", -1);

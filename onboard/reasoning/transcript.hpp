@@ -7,7 +7,7 @@
 // prompt library was loaded), "request_key", "occurrence" (how many earlier
 // calls had the same key), "t_submit_s" (injected clock), "user" (the user
 // JSON), "image_sha256" (one per image), "status" ("ok" | "error" |
-// "cancelled"), "reply" (the JSON object, or the raw text a model gave),
+// "cancelled" | "unanswered": still waiting when the run ended), "reply" (the JSON object, or the raw text a model gave),
 // "error", "latency_s", "latency_ns", "prompt_tokens", "completion_tokens",
 // "retries"}.
 //
@@ -40,7 +40,7 @@ struct TranscriptEntry {
   double t_submit_s = 0;
   Json user;
   std::vector<std::string> image_hashes;
-  std::string status = "ok";  // ok | error | cancelled
+  std::string status = "ok";  // ok | error | cancelled | unanswered
   Json reply;
   std::string error;
   hal::Duration latency{0};

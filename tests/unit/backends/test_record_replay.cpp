@@ -127,6 +127,58 @@ TEST(RecordReplay, ReplayGivesIdenticalRepliesAtTheSameSimTimes) {
   std::filesystem::remove_all(dir);
 }
 
+// A call still waiting for its reply when the run ends (the recorder is
+// destroyed) is written as "unanswered": a replay of the same run leaves it
+// unanswered instead of stopping with a missing-request error (the cause of
+// replays that broke off at the end of a run with modelled HTTP latency).
+TEST(RecordReplay, CallInFlightAtTheEndIsRecordedAsUnanswered) {
+  const auto dir = bt::temp_dir("inflight");
+  const std::string path = (dir / "t.jsonl").string();
+  const auto reqs = bt::sample_requests();
+  std::string err;
+  {
+    ManualClock clock;
+    auto writer = TranscriptWriter::open(path, &err);
+    ASSERT_TRUE(writer) << err;
+    LatencyModel lm;
+    lm.mean_s = 2.0;
+    RecordingReasoner rec(std::make_unique<LatencyReasoner>(std::make_unique<BuiltinReasoner>(), clock, lm), writer,
+                          nullptr, clock);
+    const Ticket a = rec.submit(reqs[0]);
+    clock.advance(5s);
+    ASSERT_TRUE(rec.poll(a));
+    const Ticket b = rec.submit(reqs[1]);
+    clock.advance(500ms);
+    EXPECT_FALSE(rec.poll(b));  // the run ends now, before b's reply
+    EXPECT_EQ(rec.recorded(), 1u);
+  }
+  std::ifstream in(path);
+  std::vector<Json> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(Json::parse(line));
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0]["status"], "ok");
+  EXPECT_EQ(lines[1]["status"], "unanswered");
+  EXPECT_EQ(lines[1]["request_key"], request_key(reqs[1]));
+  EXPECT_EQ(lines[1]["latency_ns"].get<int64_t>(), std::chrono::nanoseconds(500ms).count());
+
+  auto tr = ReplayTranscript::load(path, &err);
+  ASSERT_TRUE(tr) << err;
+  ManualClock clock;
+  ReplayReasoner rep(tr, clock);
+  const Ticket a = rep.submit(reqs[0]);
+  clock.advance(5s);
+  ASSERT_TRUE(rep.poll(a));
+  const Ticket b = rep.submit(reqs[1]);
+  for (int i = 0; i < 100; ++i) {
+    EXPECT_NO_THROW(EXPECT_FALSE(rep.poll(b)));
+    clock.advance(1s);
+  }
+  // A third request was never made in the recording: still a clear error.
+  const Ticket c = rep.submit(reqs[2]);
+  EXPECT_THROW(rep.poll(c), ReplayMissError);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(RecordReplay, RepeatedRequestsReplayInOrder) {
   const auto dir = bt::temp_dir("repeat");
   const std::string path = (dir / "t.jsonl").string();
