@@ -16,6 +16,7 @@
 #include "onboard/reasoning/builtin_reasoner.hpp"
 #include "onboard/reasoning/image_codec.hpp"
 #include "onboard/reasoning/latency_reasoner.hpp"
+#include "onboard/team/authenticated_team_link.hpp"
 #include "onboard/team/memory_team_link.hpp"
 #include "sim_hal/sensors/topdown_renderer.hpp"
 #include "sim_hal/sim_robot.hpp"
@@ -108,6 +109,7 @@ Report run_mission(const RunOptions& opt) {
     std::unique_ptr<sim::SimRobot> robot;
     std::unique_ptr<onboard::Reasoner> reasoner;
     std::unique_ptr<onboard::MemoryTeamLink> link;
+    std::unique_ptr<onboard::AuthenticatedTeamLink> auth;  // the team file has a fleet_key_file (issue 9)
     std::unique_ptr<onboard::Agent> agent;
     std::vector<hal::Vec2> track;
   };
@@ -150,8 +152,13 @@ Report run_mission(const RunOptions& opt) {
     m.robot = sim::SimRobot::create(world, scfg);
     m.reasoner = make_reasoner(opt, start.id, clock);
     m.link = std::make_unique<onboard::MemoryTeamLink>(bus, start.id);
+    if (!tr.team.fleet_key_file.empty()) {  // team messages authenticated (issue 9)
+      std::string err;
+      m.auth = onboard::AuthenticatedTeamLink::open(*m.link, tr.team.fleet_key_file, clock, {}, &err);
+      if (!m.auth) throw std::runtime_error(err);
+    }
     m.agent = std::make_unique<onboard::Agent>(agent_config(tr.team, *me, sc, opt), m.robot->hal(), *m.reasoner,
-                                               *m.link, sink);
+                                               m.auth ? static_cast<onboard::TeamLink&>(*m.auth) : *m.link, sink);
     if (write && opt.pictures) {
       const std::string dir = (fs::path(opt.out_dir) / "minimaps").string();
       const int id = start.id;
