@@ -29,18 +29,36 @@ demo: build
 test: build
 	cd $(BUILD) && ctest -LE 'bench|e2e' --output-on-failure -j$(JOBS) $(CTEST_ARGS)
 
-# The end-to-end HTTP missions (a live run, its replay): long, and sensitive to
-# machine load; not part of `make test`.
+# The end-to-end HTTP missions alone (a live run and its replay each; also
+# part of `make test`).
 e2e: build
-	cd $(BUILD) && ctest -L e2e --output-on-failure
+	cd $(BUILD) && ctest -R '^backends_e2e' --output-on-failure
 
 bench: build
 	cd $(BUILD) && ctest -L bench --output-on-failure -V
 
+# The unit and integration tests built with AddressSanitizer and
+# UndefinedBehaviorSanitizer (any report fails the test). Left out: the
+# multi-process DDS tests (timing-bound, slow under ASan), fuzz (built with
+# clang's own ASan), bench and e2e. ASAN_CTEST_ARGS narrows it further.
+ASAN_CTEST_ARGS ?=
 test-asan: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DDVLC_ASAN=ON
 	cmake --build build-asan -j$(JOBS)
-	cd build-asan && ctest -L unit --output-on-failure -j$(JOBS)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest -L 'unit|integration' -LE 'bench|e2e|fuzz|multiprocess' --output-on-failure -j$(JOBS) $(ASAN_CTEST_ARGS)
+
+# Every libFuzzer target (tests/fuzz/run_libfuzzer.sh --list) for FUZZ_SECONDS
+# each, with clang, ASan and UBSan; crash inputs land in $(BUILD)/fuzz/<target>/.
+# FUZZ_TARGETS narrows the list.
+CLANGXX ?= clang++
+FUZZ_SECONDS ?= 300
+FUZZ_TARGETS ?= $(shell tests/fuzz/run_libfuzzer.sh --list)
+fuzz:
+	@for t in $(FUZZ_TARGETS); do \
+	  tests/fuzz/run_libfuzzer.sh $(CLANGXX) $(CURDIR) $(BUILD)/fuzz/$$t $(FUZZ_SECONDS) $$t || exit 1; \
+	done
 
 # make install [PREFIX=/usr/local] [DESTDIR=staging]: binaries, prompts,
 # example configuration, systemd units (lib/systemd/system under PREFIX).

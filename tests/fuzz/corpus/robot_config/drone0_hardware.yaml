@@ -1,0 +1,45 @@
+# Drone 0 on its own computer. Install as /etc/dvlc/drone0.yaml (fix the
+# relative paths, or use absolute ones) and run `dvlcd@drone0` or dvlcd.service.
+id: 0
+name: drone0
+hal: hardware
+team:
+  file: ../team.yaml                    # /etc/dvlc/team.yaml once installed
+  dds_domain: 0
+  cyclonedds_config: ../cyclonedds-hosts.xml
+state_dir: ${STATE_DIRECTORY:-/var/lib/dvlc}/drone0   # systemd: StateDirectory=dvlc
+prompts_dir: ../../prompts              # /usr/local/share/dvlc/prompts once installed
+reasoner:
+  backend: http                         # an OpenAI-compatible VLM server
+  base_url: http://192.168.10.2:8000/v1
+  model: Qwen2.5-VL-7B-Instruct
+  api_key_file: ${CREDENTIALS_DIRECTORY}/vlm-key   # LoadCredential=vlm-key:/etc/dvlc/vlm.key
+  connect_timeout_ms: 3000
+  total_timeout_ms: 60000
+  max_retries: 3
+  bbox_format: pixels_resized
+sensors:
+  lidar:
+    driver: vlp16
+    bind: 0.0.0.0                       # the VLP-16 sends to this host, port 2368
+    port: 2368
+    min_range: 0.4
+    max_range: 100.0
+    mount_height: 0.05
+  cameras:                              # V4L2 devices; frames resized to width x height
+    - {name: front, device: /dev/video0, yaw_offset_deg: 0, hfov_deg: 90, width: 640, height: 480}
+    - {name: left, device: /dev/video1, yaw_offset_deg: 90, hfov_deg: 90, width: 640, height: 480}
+    - {name: back, device: /dev/video2, yaw_offset_deg: 180, hfov_deg: 90, width: 640, height: 480}
+    - {name: right, device: /dev/video3, yaw_offset_deg: -90, hfov_deg: 90, width: 640, height: 480}
+  odometry:
+    source: udp                         # the LiDAR-inertial odometry process, DVOD datagrams
+    bind: 127.0.0.1
+    port: 9870
+    staleness_ms: 200
+limits:
+  geofence: [0.0, 0.0, 30.0, 20.0]      # the site, surveyed
+  max_speed: 1.5
+  max_yaw_rate: 1.0
+agent:
+  teammate_silence_s: 3.0
+  grid: {resolution: 0.1}
