@@ -10,6 +10,14 @@
 // occupied when any band voxel is occupied, free when one was observed, and
 // unknown otherwise. Saturated voxels are skipped, so a scan of a known room
 // costs the ray traversal plus the few voxels that actually change.
+//
+// The free part of each ray is traversed column by column (a 2D DDA over the
+// octree's x-y key grid, the z-levels of each column taken from the ray's
+// height where it enters and leaves that column): the voxels OctoMap's
+// computeRayKeys visits, one bit-mask OR per column instead of one key per
+// voxel. Voxel updates reach the octree's leaves from a cached node eight
+// voxels up (BandOcTree): one short descent instead of OctoMap's two full
+// ones (search, then updateNodeRecurs) per update.
 #include "onboard/mapping/occupancy_mapper.hpp"
 
 #include <octomap/OcTree.h>
@@ -17,10 +25,40 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 
 namespace dvlc::onboard {
 
 namespace {
+// An OcTree whose leaves are reached from cached inner nodes. Updates are
+// lazy as with updateNode(..., lazy_eval = true): inner nodes are not
+// refreshed and nothing is ever pruned, so a cached node stays valid and a
+// missing child is simply created.
+class BandOcTree : public octomap::OcTree {
+ public:
+  static constexpr int kBlockDepth = 13;  // a cached node spans 8 x 8 x 8 voxels
+
+  explicit BandOcTree(double res) : octomap::OcTree(res) {}
+
+  // The node at depth `to` on the path of `k`, from `node` at depth `from`
+  // (nullptr: the root), created with log-odds 0 where missing.
+  octomap::OcTreeNode* descend(octomap::OcTreeNode* node, const octomap::OcTreeKey& k, int from, int to) {
+    if (!node) {
+      if (!root) {
+        root = new octomap::OcTreeNode();
+        ++tree_size;
+      }
+      node = root;
+      from = 0;
+    }
+    for (int d = from; d < to; ++d) {
+      const unsigned pos = octomap::computeChildIdx(k, static_cast<int>(tree_depth) - 1 - d);
+      node = nodeChildExists(node, pos) ? getNodeChild(node, pos) : createNodeChild(node, pos);
+    }
+    return node;
+  }
+};
+
 constexpr int kMaxLevels = 62;               // band voxels per column (bits of a mask)
 constexpr uint64_t kEndBelow = uint64_t{1} << 62;  // endpoint marks outside the band
 constexpr uint64_t kEndAbove = uint64_t{1} << 63;
@@ -51,10 +89,24 @@ struct OccupancyMapper::Impl {
     z_hi = tree.keyToCoord(static_cast<octomap::key_type>(zk0 + nz - 1)) + r / 2;
     min_log = tree.getClampingThresMinLog();
     max_log = tree.getClampingThresMaxLog();
+    hit_log = tree.getProbHitLog();
+    miss_log = tree.getProbMissLog();
+    inv_res = 1.0 / g.resolution;
+    cx_of_key = 32768 - kx_off;
+    cy_of_key = 32768 - ky_off;
+    lvl_of_key = 32768 - zk0;
+    // Block cache: one inner node per 8 x 8 x 8 keys over the grid and band.
+    bx0 = kx_off >> 3;
+    by0 = ky_off >> 3;
+    bz0 = zk0 >> 3;
+    bnx = ((kx_off + g.width - 1) >> 3) - bx0 + 1;
+    bny = ((ky_off + g.height - 1) >> 3) - by0 + 1;
+    bnz = ((zk0 + nz - 1) >> 3) - bz0 + 1;
+    blocks.assign(static_cast<size_t>(bnx) * bny * bnz, nullptr);
   }
 
   MapperConfig cfg;
-  octomap::OcTree tree;
+  BandOcTree tree;
   GridMap grid;                 // own fused with teammates'
   std::vector<Cell> own, team;  // the two layers
   std::vector<uint64_t> known, occ, sat;
@@ -64,10 +116,13 @@ struct OccupancyMapper::Impl {
   std::vector<uint8_t> touched_flag;
   std::vector<uint32_t> changed;
   std::vector<uint8_t> changed_flag;
-  octomap::KeyRay ray;
   int kx_off = 0, ky_off = 0, zk0 = 0, nz = 1;
   double z_lo = 0, z_hi = 0;
-  float min_log = 0, max_log = 0;
+  float min_log = 0, max_log = 0, hit_log = 0, miss_log = 0;
+  double inv_res = 10;
+  int cx_of_key = 0, cy_of_key = 0, lvl_of_key = 0;  // cell = floor(coord / res) + these
+  int bx0 = 0, by0 = 0, bz0 = 0, bnx = 0, bny = 0, bnz = 0;
+  std::vector<octomap::OcTreeNode*> blocks;
   MapperStats stats;
 
   uint64_t all_levels() const { return nz >= 64 ? ~uint64_t{0} : ((uint64_t{1} << nz) - 1); }
@@ -132,13 +187,77 @@ struct OccupancyMapper::Impl {
                               static_cast<octomap::key_type>(zk0 + lvl));
   }
 
+  // The leaf of a band key on the grid, through the block cache.
+  octomap::OcTreeNode* leaf(const octomap::OcTreeKey& k) {
+    const size_t b = (static_cast<size_t>((k[2] >> 3) - bz0) * bny + static_cast<size_t>((k[1] >> 3) - by0)) * bnx +
+                     static_cast<size_t>((k[0] >> 3) - bx0);
+    octomap::OcTreeNode*& block = blocks[b];
+    if (!block) block = tree.descend(nullptr, k, 0, BandOcTree::kBlockDepth);
+    return tree.descend(block, k, BandOcTree::kBlockDepth, static_cast<int>(tree.getTreeDepth()));
+  }
+
+  // Free voxels of the segment a -> b (coordinates already divided by the
+  // resolution): every voxel the segment passes through but b's own, as
+  // OctoMap's computeRayKeys. Columns off the grid are skipped.
+  void mark_free_segment(double ax, double ay, double az, double bx, double by, double bz) {
+    int kx = static_cast<int>(std::floor(ax)), ky = static_cast<int>(std::floor(ay));
+    const int ex = static_cast<int>(std::floor(bx)), ey = static_cast<int>(std::floor(by));
+    const double dx = bx - ax, dy = by - ay, dz = bz - az;
+    const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    double tmx = kInf, tmy = kInf, tdx = kInf, tdy = kInf;
+    if (dx != 0) {
+      tmx = (kx + (dx > 0 ? 1 : 0) - ax) / dx;
+      tdx = 1.0 / std::abs(dx);
+    }
+    if (dy != 0) {
+      tmy = (ky + (dy > 0 ? 1 : 0) - ay) / dy;
+      tdy = 1.0 / std::abs(dy);
+    }
+    const int end_lvl = static_cast<int>(std::floor(bz)) + lvl_of_key;
+    const int W = grid.width(), H = grid.height();
+    double s_in = 0;
+    const int max_steps = std::abs(ex - kx) + std::abs(ey - ky) + 1;
+    for (int step = 0; step <= max_steps; ++step) {
+      const bool last = (kx == ex && ky == ey) || step == max_steps;
+      const double s_out = last ? 1.0 : std::min(1.0, std::min(tmx, tmy));
+      const double z0 = az + dz * s_in, z1 = az + dz * s_out;
+      int l0 = static_cast<int>(std::floor(std::min(z0, z1))) + lvl_of_key;
+      int l1 = static_cast<int>(std::floor(std::max(z0, z1))) + lvl_of_key;
+      const int cx = kx + cx_of_key, cy = ky + cy_of_key;
+      if (l1 >= 0 && l0 < nz && cx >= 0 && cy >= 0 && cx < W && cy < H) {
+        l0 = std::max(l0, 0);
+        l1 = std::min(l1, nz - 1);
+        uint64_t bits = ((uint64_t{2} << l1) - 1) & ~((uint64_t{1} << l0) - 1);
+        if (last && end_lvl >= 0 && end_lvl < nz) bits &= ~(uint64_t{1} << end_lvl);
+        if (bits) {
+          const size_t i = static_cast<size_t>(cy) * W + cx;
+          if (!touched_flag[i]) {
+            touched_flag[i] = 1;
+            touched.push_back(static_cast<uint32_t>(i));
+          }
+          scan_free[i] |= bits;
+        }
+      }
+      if (last || s_out >= 1.0) break;
+      s_in = s_out;
+      if (tmx < tmy) {
+        kx += sx;
+        tmx += tdx;
+      } else {
+        ky += sy;
+        tmy += tdy;
+      }
+    }
+  }
+
   void apply_voxel(size_t i, int lvl, bool occupied) {
     const uint64_t bit = uint64_t{1} << lvl;
     const bool is_occ = (occ[i] & bit) != 0;
     if ((sat[i] & bit) && is_occ == occupied) return;  // clamped: no change possible
-    octomap::OcTreeNode* node = tree.updateNode(key_of(i, lvl), occupied, true);
+    octomap::OcTreeNode* node = leaf(key_of(i, lvl));
+    tree.updateNodeLogOdds(node, occupied ? hit_log : miss_log);
     ++stats.voxel_updates;
-    if (!node) return;
     known[i] |= bit;
     const float l = node->getLogOdds();
     if (tree.isNodeOccupied(node))
@@ -197,8 +316,8 @@ void OccupancyMapper::insert_scan(const hal::LidarScan& scan, const hal::Pose& p
     const octomap::point3d d = end - origin;
     const octomap::point3d a = origin + d * static_cast<float>(t0);
     const octomap::point3d b = origin + d * static_cast<float>(t1);
-    if (!m.tree.computeRayKeys(a, b, m.ray)) continue;
-    for (const auto& k : m.ray) m.mark(k, false);
+    const double r = m.inv_res;
+    m.mark_free_segment(a.x() * r, a.y() * r, a.z() * r, b.x() * r, b.y() * r, b.z() * r);
     if (!hit && t1 >= 1.0) m.mark(ek, false);  // a cut ray is free up to its end
   }
 
