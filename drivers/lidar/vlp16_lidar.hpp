@@ -48,6 +48,10 @@ class Vlp16Lidar final : public hal::Lidar {
   // Blocks until a datagram is readable or the timeout passes (tests, a
   // dedicated reader thread); true when readable.
   bool wait_readable(hal::Duration timeout) const;
+  // Ends the sweep in progress now, for a sender that knows where its sweeps
+  // end (the simulator on loopback): the next poll() returns it instead of
+  // waiting for the next sweep's first packet. True when a sweep was open.
+  bool end_sweep() { return assembler_.flush(); }
   uint16_t port() const { return port_; }
   int fd() const { return fd_; }
   const Vlp16LidarStats& stats() const { return stats_; }

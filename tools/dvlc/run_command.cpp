@@ -69,6 +69,8 @@ void add_options(CLI::App* c, RunArgs& a) {
   c->add_option("--budget", a.budget_s, "sim-time budget (s); default: the scenario's budget_s");
   c->add_flag("--no-pictures", a.no_pictures, "skip mini-maps and the animation");
   c->add_flag("--quiet", a.quiet, "no progress line");
+  c->add_option("--lidar", a.opt.lidar, "sim, or vlp16: the simulated LiDAR as VLP-16 packets over UDP loopback")
+      ->check(CLI::IsMember({"sim", "vlp16"}));
 }
 }  // namespace
 

@@ -24,6 +24,7 @@
 #include "sim_hal/world/scenario_loader.hpp"
 #include "tools/runner/gif_writer.hpp"
 #include "tools/runner/reasoner_factory.hpp"
+#include "tools/runner/vlp16_loopback_lidar.hpp"
 
 namespace dvlc::tools {
 
@@ -107,6 +108,7 @@ Report run_mission(const RunOptions& opt) {
   onboard::MemoryTeamBus bus(clock, hal::from_seconds(opt.link_latency_s), opt.link_loss, opt.seed * 7919 + 1);
   struct Member {
     std::unique_ptr<sim::SimRobot> robot;
+    std::unique_ptr<Vlp16LoopbackLidar> vlp16;  // --lidar vlp16: the LiDAR the agent sees
     std::unique_ptr<onboard::Reasoner> reasoner;
     std::unique_ptr<onboard::MemoryTeamLink> link;
     std::unique_ptr<onboard::AuthenticatedTeamLink> auth;  // the team file has a fleet_key_file (issue 9)
@@ -150,6 +152,7 @@ Report run_mission(const RunOptions& opt) {
     }
     Member m;
     m.robot = sim::SimRobot::create(world, scfg);
+    if (opt.lidar == "vlp16") m.vlp16 = route_lidar_through_vlp16(*m.robot, clock);  // issue 8
     m.reasoner = make_reasoner(opt, start.id, clock);
     m.link = std::make_unique<onboard::MemoryTeamLink>(bus, start.id);
     if (!tr.team.fleet_key_file.empty()) {  // team messages authenticated (issue 9)
@@ -283,6 +286,9 @@ Report run_mission(const RunOptions& opt) {
   r["wall_time_s"] = std::round(wall * 100) / 100;
   r["speedup"] = std::round(world.time_s() / std::max(1e-9, wall) * 10) / 10;
   r["collisions"] = world.stats().collisions;
+  if (opt.lidar == "vlp16") r["lidar_vlp16"] = json::object();  // the VLP-16 path's counters, by robot id
+  for (auto& m : team)
+    if (m.vlp16) r["lidar_vlp16"][std::to_string(m.robot->config().id)] = m.vlp16->report();
   r["timeline"] = tl.events;
 
   if (gif) gif->close();
