@@ -23,6 +23,7 @@
 #include "sim_hal/world/mission_scorer.hpp"
 #include "sim_hal/world/scenario_loader.hpp"
 #include "tools/runner/gif_writer.hpp"
+#include "tools/runner/mission_setup.hpp"
 #include "tools/runner/reasoner_factory.hpp"
 #include "tools/runner/vlp16_loopback_lidar.hpp"
 
@@ -38,18 +39,6 @@ namespace {
 constexpr double kMapMargin = 2.0;        // grid beyond the operating area (m)
 constexpr double kAnimationPeriodS = 2.0; // one GIF frame per this much sim time
 constexpr int kAnimationMaxWidth = 640;
-
-sim::Scenario load_scenario(const std::string& name) {
-  auto path = sim::resolve_scenario(name);
-  if (!path) throw std::runtime_error("scenario '" + name + "' not found (a file, or a name in config/scenarios/)");
-  auto r = sim::load_scenario_file(*path);
-  if (!r.ok()) {
-    std::string msg = "scenario " + *path + " is invalid:";
-    for (const auto& e : r.errors) msg += "\n  " + e.file + ":" + std::to_string(e.line) + ": " + e.field + ": " + e.message;
-    throw std::runtime_error(msg);
-  }
-  return r.scenario;
-}
 
 onboard::AgentConfig agent_config(const onboard::TeamConfig& team, const onboard::TeamMember& me,
                                   const sim::Scenario& sc, const RunOptions& opt) {
@@ -79,25 +68,13 @@ onboard::AgentConfig agent_config(const onboard::TeamConfig& team, const onboard
   return c;
 }
 
-struct Timeline {
-  json events = json::array();
-  sim::MissionEvidence evidence;
-  std::map<int, int> steps;
-  bool door_jobs = false;
-};
-
 }  // namespace
 
 Report run_mission(const RunOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
-  sim::Scenario sc = load_scenario(opt.scenario);
+  sim::Scenario sc = load_mission_scenario(opt.scenario);
   const std::string team_file = opt.team_file.empty() ? onboard::default_team_file() : opt.team_file;
-  auto tr = onboard::load_team_config(team_file);
-  if (!tr.ok()) {
-    std::string msg = "team file is invalid:";
-    for (const auto& e : tr.errors) msg += "\n  " + e;
-    throw std::runtime_error(msg);
-  }
+  const onboard::TeamConfig team_cfg = load_mission_team(team_file);
   const double budget = opt.budget_s.value_or(sc.mission.budget_s);
 
   sim::WorldOptions wopt;
@@ -116,51 +93,27 @@ Report run_mission(const RunOptions& opt) {
     std::vector<hal::Vec2> track;
   };
   std::vector<Member> team;
-  Timeline tl;
+  MissionTimeline tl;
   const bool write = !opt.out_dir.empty();
   if (write) fs::create_directories(fs::path(opt.out_dir) / "minimaps");
 
-  auto sink = [&](const AgentEvent& e) {
-    const double t = hal::to_seconds(e.time);
-    if (e.kind == AgentEventKind::Mode) return;
-    tl.events.push_back({{"t", std::round(t * 10) / 10}, {"robot", e.robot}, {"event", onboard::to_string(e.kind)},
-                         {"detail", e.detail}, {"position", {std::round(e.position.x * 100) / 100, std::round(e.position.y * 100) / 100}}});
-    if (e.kind == AgentEventKind::Discovery)
-      tl.evidence.reports.push_back({e.robot, t, e.detail, e.position, e.is_room});
-    if (e.kind == AgentEventKind::Termination && !tl.evidence.termination_s) tl.evidence.termination_s = t;
-    if (e.kind == AgentEventKind::AssistAccept || e.kind == AgentEventKind::DoorOpened) tl.door_jobs = true;
-  };
+  auto sink = [&](const AgentEvent& e) { tl.record(e); };
 
   for (const auto& start : sc.robots) {
-    const auto* me = tr.team.find(start.id);
+    const auto* me = team_cfg.find(start.id);
     if (!me) throw std::runtime_error(fmt::format("scenario robot {} is not in the team file {}", start.id, team_file));
-    const bool drone = me->description.robot_type == "drone";
-    auto scfg = sim::SimRobotConfig::for_type(start.id, drone ? sim::BodyType::Drone : sim::BodyType::MobileManipulator);
-    // The mission's LiDAR: 16 rings at a 0.4 degree step, 4 sweeps a second
-    // (the agent maps every sweep; a 0.1 m grid needs no finer step).
-    scfg.lidar.columns = 900;
-    scfg.lidar_rate_hz = 4.0;
-    scfg.lidar.dropout_rate = 0.01;
-    if (drone) {
-      scfg.drone.max_speed = me->max_speed;
-      scfg.drone.max_accel = me->max_accel;
-      scfg.drone.radius = me->radius;
-      scfg.drone.start_altitude = me->altitude;
-    } else {
-      scfg.base.max_speed = me->max_speed;
-      scfg.base.radius = me->radius;
-    }
+    const auto scfg = mission_robot_config(*me, start.id);
     Member m;
     m.robot = sim::SimRobot::create(world, scfg);
     if (opt.lidar == "vlp16") m.vlp16 = route_lidar_through_vlp16(*m.robot, clock);  // issue 8
     m.reasoner = make_reasoner(opt, start.id, clock);
     m.link = std::make_unique<onboard::MemoryTeamLink>(bus, start.id);
-    if (!tr.team.fleet_key_file.empty()) {  // team messages authenticated (issue 9)
+    if (!team_cfg.fleet_key_file.empty()) {  // team messages authenticated (issue 9)
       std::string err;
-      m.auth = onboard::AuthenticatedTeamLink::open(*m.link, tr.team.fleet_key_file, clock, {}, &err);
+      m.auth = onboard::AuthenticatedTeamLink::open(*m.link, team_cfg.fleet_key_file, clock, {}, &err);
       if (!m.auth) throw std::runtime_error(err);
     }
-    m.agent = std::make_unique<onboard::Agent>(agent_config(tr.team, *me, sc, opt), m.robot->hal(), *m.reasoner,
+    m.agent = std::make_unique<onboard::Agent>(agent_config(team_cfg, *me, sc, opt), m.robot->hal(), *m.reasoner,
                                                m.auth ? static_cast<onboard::TeamLink&>(*m.auth) : *m.link, sink);
     if (write && opt.pictures) {
       const std::string dir = (fs::path(opt.out_dir) / "minimaps").string();
@@ -231,65 +184,30 @@ Report run_mission(const RunOptions& opt) {
   });
   const auto score = sim::score_mission(sc, tl.evidence);
 
-  Report r;
-  r["scenario"] = sc.name;
-  r["scenario_file"] = sc.file;
-  r["seed"] = opt.seed;
-  r["policy"] = opt.policy == onboard::Policy::Dvlc ? "dvlc" : "greedy";
-  r["reasoner"] = opt.reasoner;
-  r["instruction"] = sc.mission.instruction;
-  r["success"] = score.success;
-  r["completion_time_s"] = score.completion_time_s ? json(std::round(*score.completion_time_s * 10) / 10) : json();
-  r["budget_s"] = budget;
-  json steps = json::object(), bytes = json::object(), calls = json::object(), reasoning = json::object();
-  json fallbacks = json::object(), invalid = json::object();
-  int total = 0;
-  std::vector<double> cycle;
+  MissionReportInput rin;
+  rin.scenario = &sc;
+  rin.seed = opt.seed;
+  rin.policy = opt.policy == onboard::Policy::Dvlc ? "dvlc" : "greedy";
+  rin.reasoner = opt.reasoner;
+  rin.budget_s = budget;
+  rin.score = score;
   for (auto& m : team) {
-    const std::string id = std::to_string(m.robot->config().id);
-    steps[id] = m.agent->steps();
-    total += m.agent->steps();
-    bytes[id] = m.link->stats().bytes_sent;
-    calls[id] = m.reasoner->stats().calls;
-    fallbacks[id] = m.reasoner->stats().fallbacks;
-    invalid[id] = m.reasoner->stats().invalid_replies;
-    reasoning[id] = std::round(m.reasoner->stats().latency_total_s * 10) / 10;
-    const auto& s = m.agent->cycle_times().samples_ms;
-    cycle.insert(cycle.end(), s.begin(), s.end());
+    RobotTally t;
+    t.id = m.robot->config().id;
+    t.steps = m.agent->steps();
+    t.bytes_sent = m.link->stats().bytes_sent;
+    t.vlm_calls = m.reasoner->stats().calls;
+    t.vlm_fallbacks = m.reasoner->stats().fallbacks;
+    t.vlm_invalid = m.reasoner->stats().invalid_replies;
+    t.reasoning_s = m.reasoner->stats().latency_total_s;
+    t.cycle_ms = m.agent->cycle_times().samples_ms;
+    rin.robots.push_back(std::move(t));
   }
-  r["steps"] = steps;
-  r["total_steps"] = total;
-  auto targets = [](const std::vector<sim::ScoredTarget>& v, const char* key, bool pos) {
-    json a = json::array();
-    for (const auto& t : v) {
-      json o = {{key, t.target}, {"by", t.by}, {"time_s", std::round(t.time_s * 10) / 10}};
-      if (pos) o["position"] = {std::round(t.position.x * 100) / 100, std::round(t.position.y * 100) / 100};
-      a.push_back(o);
-    }
-    return a;
-  };
-  r["found"] = targets(score.found, "target", true);
-  r["rooms"] = targets(score.rooms, "target", false);
-  r["doors_opened"] = targets(score.doors_opened, "door", false);
-  r["missing"] = score.missing;
-  r["failure_stage"] = score.failure_stage ? json(*score.failure_stage) : json();
-  r["bytes_sent"] = bytes;
-  r["vlm_calls"] = calls;
-  r["vlm_fallbacks"] = fallbacks;        // replies replaced by the built-in reasoner's
-  r["vlm_invalid_replies"] = invalid;    // replies that failed validation (before retry)
-  r["reasoning_time_s"] = reasoning;
-  std::sort(cycle.begin(), cycle.end());
-  auto pct = [&](double q) { return cycle.empty() ? 0.0 : cycle[std::min(cycle.size() - 1, static_cast<size_t>(q * cycle.size()))]; };
-  r["decision_cycle_ms"] = {{"p50", std::round(pct(0.5) * 100) / 100}, {"p99", std::round(pct(0.99) * 100) / 100},
-                            {"samples", cycle.size()}};
-  r["sim_time_s"] = std::round(world.time_s() * 10) / 10;
-  r["wall_time_s"] = std::round(wall * 100) / 100;
-  r["speedup"] = std::round(world.time_s() / std::max(1e-9, wall) * 10) / 10;
-  r["collisions"] = world.stats().collisions;
-  if (opt.lidar == "vlp16") r["lidar_vlp16"] = json::object();  // the VLP-16 path's counters, by robot id
-  for (auto& m : team)
-    if (m.vlp16) r["lidar_vlp16"][std::to_string(m.robot->config().id)] = m.vlp16->report();
-  r["timeline"] = tl.events;
+  rin.sim_time_s = world.time_s();
+  rin.wall_time_s = wall;
+  rin.collisions = world.stats().collisions;
+  rin.timeline = tl.events;
+  Report r = mission_report(rin);
 
   if (gif) gif->close();
   if (write) {
