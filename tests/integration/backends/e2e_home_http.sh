@@ -1,13 +1,26 @@
 #!/usr/bin/env bash
 # End to end (issue 4): the home mission with the HTTP backend against
-# `dvlc vlm-serve` on loopback, recorded, then replayed from the transcript.
-#   e2e_home_http.sh DVLC_BIN OUT_DIR [vlm-serve fault flags...]
-# With fault flags the report must also count fallbacks. Run from the source
-# tree (prompts/ and config/ are found from the working directory).
+# `dvlc vlm-serve` on loopback, recorded, then replayed from the transcript;
+# the replay must give the same success, completion time and step counts.
+#   e2e_home_http.sh DVLC_BIN OUT_DIR [--budget S] [--http-latency S] [vlm-serve fault flags...]
+# The live run uses the modelled HTTP latency (--http-latency, default 2 s of
+# sim time per reply), so its outcome does not depend on the machine's load.
+# With fault flags the report must also count invalid replies and fallbacks.
+# Run from the source tree (prompts/ and config/ are found from the working
+# directory).
 set -euo pipefail
 dvlc=$1
 out=$2
 shift 2
+budget=()
+latency=2
+while [ $# -gt 0 ]; do
+  case $1 in
+    --budget) budget=(--budget "$2"); shift 2 ;;
+    --http-latency) latency=$2; shift 2 ;;
+    *) break ;;
+  esac
+done
 faults=("$@")
 rm -rf "$out"
 mkdir -p "$out"
@@ -20,7 +33,7 @@ field() {  # field FILE EXPR  -> compact JSON of a report field
 server=$!
 trap 'kill $server 2>/dev/null || true; wait $server 2>/dev/null || true' EXIT
 url=""
-for _ in $(seq 1 100); do
+for _ in $(seq 1 300); do
   url=$(grep -o 'http://[0-9.]*:[0-9]*/v1' "$out/serve.log" || true)
   [ -n "$url" ] && break
   sleep 0.1
@@ -30,23 +43,27 @@ if [ -z "$url" ]; then
   cat "$out/serve.log" >&2
   exit 1
 fi
-echo "e2e: vlm-serve at $url ${faults[*]:-}"
+echo "e2e: vlm-serve at $url ${faults[*]:-}; modelled HTTP latency $latency s ${budget[*]:-}"
 
-"$dvlc" run --scenario home --reasoner http --vlm-url "$url" --record "$out/live/transcript.jsonl" \
-  --out "$out/live" --no-pictures --quiet
-"$dvlc" run --scenario home --reasoner replay --replay "$out/live/transcript.jsonl" \
+t0=$(date +%s)
+"$dvlc" run --scenario home --reasoner http --vlm-url "$url" --http-latency "$latency" "${budget[@]}" \
+  --record "$out/live/transcript.jsonl" --out "$out/live" --no-pictures --quiet
+t1=$(date +%s)
+"$dvlc" run --scenario home --reasoner replay --replay "$out/live/transcript.jsonl" "${budget[@]}" \
   --out "$out/replay" --no-pictures --quiet
+t2=$(date +%s)
 
 live=$out/live/report.json
 replay=$out/replay/report.json
 status=0
-echo "e2e: transcript $(wc -l <"$out/live/transcript.jsonl") lines; vlm_calls $(field "$live" 'r["vlm_calls"]');" \
-  "fallbacks $(field "$live" 'r.get("vlm_fallbacks")'); invalid $(field "$live" 'r.get("vlm_invalid_replies")')"
+echo "e2e: wall time live $((t1 - t0)) s, replay $((t2 - t1)) s; transcript $(wc -l <"$out/live/transcript.jsonl") lines;" \
+  "vlm_calls $(field "$live" 'r["vlm_calls"]'); fallbacks $(field "$live" 'r.get("vlm_fallbacks")');" \
+  "invalid $(field "$live" 'r.get("vlm_invalid_replies")')"
 if [ "$(field "$live" 'r["success"]')" != "true" ]; then
   echo "e2e: FAIL: the HTTP run did not succeed (failure_stage $(field "$live" 'r["failure_stage"]'), missing $(field "$live" 'r.get("missing")'))" >&2
   status=1
 fi
-for f in success completion_time_s steps total_steps vlm_calls vlm_fallbacks; do
+for f in success completion_time_s steps total_steps vlm_calls vlm_fallbacks vlm_invalid_replies; do
   a=$(field "$live" "r.get('$f')")
   b=$(field "$replay" "r.get('$f')")
   if [ "$a" != "$b" ]; then
@@ -59,10 +76,19 @@ done
 if [ ${#faults[@]} -gt 0 ]; then
   n=$(field "$live" 'sum(r.get("vlm_fallbacks", {}).values())')
   inv=$(field "$live" 'sum(r.get("vlm_invalid_replies", {}).values())')
+  served=$(grep -c . "$out/live/transcript.jsonl")
+  echo "e2e: with faults: $inv invalid replies, $n fallbacks to the built-in reasoner, $served recorded calls"
   if [ "$inv" = "0" ]; then
     echo "e2e: FAIL: faults were injected but the report counts no invalid replies" >&2
     status=1
   fi
-  echo "e2e: with faults: $inv invalid replies, $n fallbacks to the built-in reasoner"
+  if [ "$n" = "0" ]; then
+    echo "e2e: FAIL: faults were injected but the report counts no fallbacks" >&2
+    status=1
+  fi
+  if [ "$n" -gt "$inv" ]; then
+    echo "e2e: FAIL: more fallbacks ($n) than invalid replies ($inv)" >&2
+    status=1
+  fi
 fi
 exit $status
