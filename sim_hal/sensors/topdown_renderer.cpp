@@ -107,13 +107,32 @@ hal::Image TopdownRenderer::render_static() const {
 }
 
 hal::Image TopdownRenderer::render() const {
-  hal::Image img = render_static();
+  hal::Image img = static_layer();
   for (const auto& r : world_.scenario().robots) draw_robot(img, r.id, {r.x, r.y, 0, r.yaw});
   return img;
 }
 
+std::vector<double> TopdownRenderer::door_key() const {
+  std::vector<double> k;
+  for (const auto& d : world_.doors()) {
+    const Box2 b = d.panel_box();
+    k.insert(k.end(), {d.phase() == DoorPhase::Open ? 1.0 : 0.0, b.cx, b.cy, b.ux, b.uy, b.hx, b.hy});
+  }
+  return k;
+}
+
+const hal::Image& TopdownRenderer::static_layer() const {
+  auto key = door_key();
+  if (!have_static_ || key != static_key_) {
+    static_cache_ = render_static();
+    static_key_ = std::move(key);
+    have_static_ = true;
+  }
+  return static_cache_;
+}
+
 hal::Image TopdownRenderer::render_bodies() const {
-  hal::Image img = render_static();
+  hal::Image img = static_layer();
   for (const auto& b : world_.bodies()) draw_robot(img, b->robot_id(), b->pose());
   return img;
 }

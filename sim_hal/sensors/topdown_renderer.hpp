@@ -40,11 +40,17 @@ class TopdownRenderer {
   int height() const { return height_; }
 
  private:
+  // The static layer, redrawn only when a door leaf has moved since.
+  const hal::Image& static_layer() const;
   hal::Image render_static() const;
+  std::vector<double> door_key() const;
 
   const World& world_;
   TopdownStyle style_;
   int width_ = 0, height_ = 0;
+  mutable hal::Image static_cache_;
+  mutable std::vector<double> static_key_;
+  mutable bool have_static_ = false;
 };
 
 // A distinct marker colour per robot id (saturated, for drawings only).

@@ -148,3 +148,22 @@ TEST(TopdownRenderer, DrawsTheGroundTruth) {
   const hal::Vec2 t = r.to_pixel({1.5, 1.5});
   EXPECT_EQ(px(img, static_cast<int>(t.x), static_cast<int>(t.y)), robot_colour(0));
 }
+
+namespace dvlc::sim {
+namespace {
+// The static layer is cached between frames; a door that moves redraws it.
+TEST(TopdownRenderer, CachedLayerFollowsTheDoors) {
+  World w(test::two_rooms(DoorState::Closed));
+  TopdownRenderer r(w);
+  const hal::Image closed = r.render_bodies();
+  EXPECT_EQ(r.render_bodies().rgb, closed.rgb);  // from the cache, unchanged
+  ASSERT_TRUE(w.open_door("mid_door", 0));
+  w.run_for(std::chrono::seconds(10));
+  const hal::Image open = r.render_bodies();
+  EXPECT_NE(open.rgb, closed.rgb);
+  EXPECT_EQ(open.rgb, TopdownRenderer(w).render_bodies().rgb);  // as a fresh renderer draws it
+  const hal::Vec2 d = r.to_pixel({5, 3.1});
+  EXPECT_NE(px(open, static_cast<int>(d.x), static_cast<int>(d.y)), hal::kClosedDoorColour);
+}
+}  // namespace
+}  // namespace dvlc::sim
