@@ -60,6 +60,7 @@ hal::Vec2 door_normal(const GridMap& map, hal::Vec2 door, hal::Vec2 toward) {
 }
 
 void Agent::on_assist_request(int from, const AssistRequestMsg& m) {
+  if (m.capability == "pick_up") return on_pick_request(from, m);
   DoorRecord* d = find_door(m.position);
   if (!d) {
     DoorRecord nd;
@@ -127,6 +128,7 @@ void Agent::start_job(const DoorRecord& door, uint32_t request_id, int requester
 
 void Agent::finish_job(bool success) {
   if (!job_) return;
+  if (job_->kind == AssistJob::Kind::Pick) return finish_pick(success);
   trace(cfg_.self.id, now_s(), "job %s in stage %d", success ? "done" : "FAILED", static_cast<int>(job_->stage));
   halt();
   if (hal_.arm) hal_.arm->command_joints(kStowed);
@@ -155,6 +157,7 @@ void Agent::finish_job(bool success) {
 
 void Agent::on_handle_grounding(const Pending& p, const Json& reply) {
   if (!job_) return;
+  if (job_->kind == AssistJob::Kind::Pick) return on_pick_grounding(p, reply);
   job_->waiting_reply = false;
   const auto& img = p.snap->images[p.camera];
   auto r = parse_grounding(reply, img.width, img.height);
@@ -222,6 +225,7 @@ void Agent::on_door_check(const Pending& p, const Json& reply) {
 
 void Agent::assist_tick() {
   if (!job_) return;
+  if (job_->kind == AssistJob::Kind::Pick) return pick_tick();
   using S = AssistJob::Stage;
   const double t = now_s();
   if (t - job_->started_s > cfg_.assist_timeout_s || t - job_->stage_started_s > kStageTimeoutS) {
@@ -379,6 +383,7 @@ void Agent::assist_tick() {
 }
 
 void Agent::requests_tick() {
+  pick_requests_tick();
   const double t = now_s();
   for (auto& d : doors_) {
     if (d.requester != cfg_.self.id) continue;

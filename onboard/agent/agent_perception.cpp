@@ -88,7 +88,8 @@ void Agent::on_verification(const Pending& p, const Json& reply) {
   }
   if (!r.value->found || r.value->in_which_photo.empty()) return;
   const int cam = r.value->in_which_photo.front();
-  GroundingRequest g{{r.value->object}, cam, p.snap->images[cam]};
+  // The object, then the task it serves (whether it is to be operated on).
+  GroundingRequest g{{r.value->object, mission_}, cam, p.snap->images[cam]};
   Pending q{PromptType::Grounding, "ground", cam, p.snap, r.value->object};
   submit(make_request(cfg_.self.id, g), q);
 }
@@ -107,21 +108,32 @@ void Agent::on_grounding(const Pending& p, const Json& reply) {
     emit(AgentEventKind::Fallback, "bad_grounding: " + p.object);
     return;
   }
+  // A pick job under way for this object takes a LiDAR fix of it from any
+  // camera (a teammate's request may have come with a poor position).
+  if (job_ && job_->kind == AssistJob::Kind::Pick && !job_->lidar_fix && !g.ray_fallback && p.object == job_->object &&
+      job_->stage == AssistJob::Stage::Navigate) {
+    job_->door = g.position;
+    job_->lidar_fix = true;
+    const double n = std::max(1e-6, std::hypot(pose_.x - g.position.x, pose_.y - g.position.y));
+    job_->approach = {g.position.x + 1.4 * (pose_.x - g.position.x) / n, g.position.y + 1.4 * (pose_.y - g.position.y) / n};
+    job_->normal = {(pose_.x - g.position.x) / n, (pose_.y - g.position.y) / n};
+    motion_.go_to(mapper_->grid(), pose_, job_->approach, 0.35);
+    trace(cfg_.self.id, now_s(), "pick: %s seen at (%.2f, %.2f)", p.object.c_str(), g.position.x, g.position.y);
+  }
   if (history_.already_found(p.object, g.position, cfg_.same_target_distance)) return;
   const bool needs_operation = r.value->action_type == 1;
-  if (needs_operation && !cfg_.self.can("pick_up") && !cfg_.ablations.no_capability_awareness) {
-    // Capability mismatch: ask a teammate, keep the place as a semantic cue.
-    set_mode(Mode::Request);
-    AssistRequestMsg m{next_request_id_++, p.object, g.position, g.position, "pick_up", -1};
-    link_.publish(m);
-    history_.add(cfg_.self.id, "requested pick_up of " + p.object);
-    emit(AgentEventKind::AssistRequest, "pick_up", g.position);
-    count_step("request");
-    set_mode(Mode::Explore);
-  }
+  // Capability mismatch: ask a teammate, keep the place as a semantic cue.
+  if (needs_operation && !cfg_.self.can("pick_up") && !cfg_.ablations.no_capability_awareness)
+    request_pick(p.object, g.position);
   set_mode(Mode::Execute);
   record_discovery(p.object, false, g.position);
   count_step("execute");
+  // Able to pick it (or, without capability awareness, taking it on anyway):
+  // pick it now; a body without an arm only goes there.
+  if (needs_operation && hal_.arm && !job_ && (cfg_.self.can("pick_up") || cfg_.ablations.no_capability_awareness)) {
+    start_pick_job(p.object, g.position, next_request_id_++, cfg_.self.id);
+    return;
+  }
   set_mode(job_ ? Mode::Assist : Mode::Explore);
   if (job_) return;
   // Execute: p* = p^a, go to the target (into the place that holds it, where

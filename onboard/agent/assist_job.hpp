@@ -3,6 +3,7 @@
 // teammate (assist): go to the approach point, face the door, locate the
 // handle, reach it with the arm, pull, retract, check.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "hal/arm_model.hpp"
@@ -16,6 +17,14 @@ struct HandlePoint {
 
 struct Agent::AssistJob {
   enum class Stage { Navigate, Face, Locate, Reach, Pull, Retract, Check, Done };
+  // A door to open, or an object to pick up (agent_pick.cpp: Navigate, Face,
+  // Locate, Reach, then Pull closes the gripper and Retract lifts it stowed).
+  enum class Kind { Door, Pick };
+  Kind kind = Kind::Door;
+  std::string object;  // Pick: what to pick, as the request named it ("red cup")
+  double object_z = 0.8;
+  int regrounds = 0;  // Pick: times it was seen out of reach and approached again
+  bool lidar_fix = false;  // Pick: the position came from LiDAR depth (not a ray through the map)
   uint32_t request_id = 0;
   int requester = -1;
   hal::Vec2 door;

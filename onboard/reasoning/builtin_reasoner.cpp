@@ -1,10 +1,19 @@
 #include "onboard/reasoning/builtin_reasoner.hpp"
 
 #include "onboard/reasoning/request_reader.hpp"
+#include "onboard/reasoning/scene_text.hpp"
 
 namespace dvlc::onboard {
 
-ReasonerReply BuiltinReasoner::answer(const ReasonerRequest& q) {
+ReasonerReply BuiltinReasoner::answer(const ReasonerRequest& request) {
+  // Text-only requests carry detections instead of images: picture them.
+  ReasonerRequest imagined;
+  const bool text_only = request.images.empty() && request.user.is_object() && request.user.contains("image_descriptions");
+  if (text_only) {
+    imagined = request;
+    imagined.images = imagine_images(request.user["image_descriptions"]);
+  }
+  const ReasonerRequest& q = text_only ? imagined : request;
   ReasonerReply r;
   r.type = q.type;
   r.ok = true;

@@ -35,6 +35,18 @@ std::optional<hal::Vec2> position_of(std::string_view s) {
   return hal::Vec2{x, y};
 }
 
+// The first "H:MM" in a statement.
+std::optional<std::string> time_read(std::string_view s) {
+  auto digit = [&](size_t i) { return i < s.size() && std::isdigit(static_cast<unsigned char>(s[i])); };
+  for (size_t i = 1; i < s.size(); ++i) {
+    if (s[i] != ':' || !digit(i - 1) || !digit(i + 1) || !digit(i + 2) || digit(i + 3)) continue;
+    const size_t a = (i >= 2 && digit(i - 2)) ? i - 2 : i - 1;
+    if (a > 0 && digit(a - 1)) continue;
+    return std::string(s.substr(a, i + 3 - a));
+  }
+  return std::nullopt;
+}
+
 std::string operation_in(const std::vector<std::string>& t) {
   if (has_seq(t, "open", "door") || has(t, "opened") || has(t, "open") || has(t, "opening")) return "open_door";
   if (has_seq(t, "pick", "up") || has(t, "picked") || has(t, "grab") || has(t, "grabbed") || has(t, "fetch") ||
@@ -99,6 +111,9 @@ MissionEvidence read_evidence(const std::vector<HistoryEntry>& history) {
     const bool says_room = has(words, "room");
     switch (f.kind) {
       case StatementKind::Found:
+        if (const auto time = time_read(h.statement))
+          for (const auto& m : f.mentions)
+            if (m.kind == TargetKind::Object) ev.readings[m.object_class] = *time;
         for (const auto& m : f.mentions) {
           if (m.kind == TargetKind::Room) ev.rooms_found.insert(m.room_type);
           else if (says_room && !m.room_type.empty()) ev.rooms_found.insert(m.room_type);
@@ -137,6 +152,7 @@ bool target_satisfied(const TaskTarget& t, const MissionEvidence& ev) {
     case TargetKind::Object: {
       const bool found = ev.object_found(t.object_class);
       if (!found) return false;
+      if (t.read_time && !ev.readings.count(t.object_class)) return false;
       if (!t.operate()) return true;
       return ev.operated.count({t.operation, t.object_class}) > 0 || ev.infeasible.count(t.operation) > 0;
     }

@@ -2,6 +2,7 @@
 // What the team's key_action_history says has been done, read with the
 // synonym vocabulary of task_language. The agent writes statements like
 //   "found clock at (3.1, 4.0)"            -> object found (position kept)
+//   "found clock showing 3:40 at (3.1, 4.0)" -> found, and its time read
 //   "found room Garage at (2.0, 3.0)"      -> room found
 //   "opened door at (8.0, 6.7)"            -> a door opened
 //   "picked up cup at (1.0, 2.0)"          -> an operation done on an object
@@ -39,6 +40,7 @@ struct MissionEvidence {
   int doors_opened = 0;
   std::set<std::pair<std::string, std::string>> operated;  // (operation, class)
   std::set<std::string> infeasible;                        // operations stated impossible
+  std::map<std::string, std::string> readings;             // class -> time read ("found clock showing 3:40")
   bool object_found(const std::string& cls) const { return objects_found.count(cls) > 0; }
 };
 MissionEvidence read_evidence(const std::vector<HistoryEntry>& history);

@@ -124,6 +124,9 @@ bool is_quantifier_many(std::string_view w) {
   return !w.empty() && std::all_of(w.begin(), w.end(), ::isdigit) && w != "0" && w != "1";
 }
 
+bool is_relation_word(std::string_view w) { return w == "on" || w == "from" || w == "off" || w == "atop"; }
+bool is_article(std::string_view w) { return w == "the" || w == "a" || w == "an" || w == "that" || w == "this"; }
+
 struct VerbInfo {
   std::string_view canonical, operation;
 };
@@ -314,12 +317,33 @@ TaskSpec parse_instruction(std::string_view text) {
         e.plural = e.plural || t.plural;
         if (e.operation.empty()) e.operation = t.operation;
         if (e.colour.empty()) e.colour = t.colour;
+        if (e.support.empty()) e.support = t.support;
+        e.read_time = e.read_time || t.read_time;
         return;
       }
     spec.targets.push_back(std::move(t));
   };
+  // "the book on the table", "the cup from the shelf": an object right after
+  // a relation word qualifies the object before it; it is no target itself.
+  std::vector<std::string> support_of(mentions.size());
+  std::vector<bool> qualifier(mentions.size(), false);
+  for (size_t mi = 0; mi + 1 < mentions.size(); ++mi) {
+    const Mention &a = mentions[mi], &b = mentions[mi + 1];
+    if (a.kind != TargetKind::Object || b.kind != TargetKind::Object) continue;
+    size_t k = a.token + a.length;
+    if (k >= b.token || !is_relation_word(tokens[k])) continue;
+    const bool on_top = tokens[k] == "on" && k + 2 < tokens.size() && tokens[k + 1] == "top" && tokens[k + 2] == "of";
+    k += on_top ? 3 : 1;
+    while (k < b.token && is_article(tokens[k])) ++k;
+    if (k != b.token) continue;
+    support_of[mi] = b.object_class;
+    qualifier[mi + 1] = true;
+  }
+  const bool asks_time = std::find(tokens.begin(), tokens.end(), "time") != tokens.end() ||
+                         std::find(tokens.begin(), tokens.end(), "read") != tokens.end();
   for (size_t mi = 0; mi < mentions.size(); ++mi) {
     const Mention& m = mentions[mi];
+    if (qualifier[mi]) continue;
     // "garage door": a room word right before a door word qualifies the door.
     if (m.kind == TargetKind::Room && mi + 1 < mentions.size() && mentions[mi + 1].kind == TargetKind::Door &&
         mentions[mi + 1].token == m.token + m.length)
@@ -331,6 +355,8 @@ TaskSpec parse_instruction(std::string_view text) {
     t.word = m.word;
     t.colour = m.colour;
     t.plural = m.plural;
+    t.support = support_of[mi];
+    t.read_time = asks_time && m.kind == TargetKind::Object && m.object_class == "clock";
     for (size_t back = 1; back <= 3 && back <= m.token; ++back) {
       const std::string& w = tokens[m.token - back];
       if (is_quantifier_all(w) || is_quantifier_many(w)) t.plural = true;

@@ -38,6 +38,8 @@ struct TaskTarget {
   bool plural = false;       // plural noun or "all/every/each/several/N": more than one may exist
   std::string colour;
   std::string operation;     // "" (locate only) | "pick_up" | "open_door" | "place"
+  std::string support;       // "the book on the table": the class it rests on ("" any)
+  bool read_time = false;    // "what time does the clock show?": its time must be read
   bool operate() const { return !operation.empty(); }
   // Short name for messages: class label, room type or "door".
   std::string name() const;

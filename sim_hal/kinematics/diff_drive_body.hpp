@@ -31,6 +31,7 @@ class DiffDriveBody final : public Body {
   Vec2 velocity() const override;
   void step(double dt, World& world) override;
   std::optional<Vec3> end_effector() const override;
+  bool gripper_closed() const override { return arm_ && arm_->gripper_closed(); }
 
   // Forward speed and yaw rate; clamped to the limits.
   void command(double v, double omega);

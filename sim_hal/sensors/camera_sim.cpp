@@ -4,6 +4,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "sim_hal/sensors/object_painter.hpp"
 #include "sim_hal/world/world.hpp"
 
 namespace dvlc::sim {
@@ -118,6 +119,10 @@ void CameraSim::render(const hal::Pose& body, const hal::CameraInfo& info, hal::
   uint16_t* idp = ids.data();
   const size_t row_stride = static_cast<size_t>(W);
 
+  // Per row, the distance of the surface painted there: a box entered later
+  // (farther) still shows over the far part of a nearer box's top face (a cup
+  // standing on a table), never over its front face.
+  std::vector<float> depth(static_cast<size_t>(H), 0.0f);
   for (int u = 0; u < W; ++u) {
     const double az = yaw + col_angle_[u];
     const Vec2 d{std::cos(az), std::sin(az)};
@@ -125,6 +130,7 @@ void CameraSim::render(const hal::Pose& body, const hal::CameraInfo& info, hal::
     const double k = col_k_[u];
     std::fill(filled_.begin(), filled_.end(), 0);
     int remaining = H;
+    double max_depth = 0;
     auto put = [&](int v, hal::Rgb c, uint16_t id) {
       const size_t i = static_cast<size_t>(v) * row_stride + u;
       uint8_t* p = px + i * 3;
@@ -134,6 +140,7 @@ void CameraSim::render(const hal::Pose& body, const hal::CameraInfo& info, hal::
       idp[i] = id;
     };
     for (const RayHit& hit : hits_) {
+      if (remaining == 0 && hit.t_in >= max_depth) break;
       const double din = std::max<double>(hit.t_in, 1e-3), dout = std::max<double>(hit.t_out, din);
       const double tlo = hit.z0 < h ? (hit.z0 - h) / din : (hit.z0 - h) / dout;
       const double thi = hit.z1 > h ? (hit.z1 - h) / din : (hit.z1 - h) / dout;
@@ -143,6 +150,7 @@ void CameraSim::render(const hal::Pose& body, const hal::CameraInfo& info, hal::
       const Primitive& p = map.prim(static_cast<int>(hit.prim));
       const uint16_t id = static_cast<uint16_t>(p.instance);
       hal::Rgb c;
+      std::optional<ObjectPainter> painter;  // objects with a colour band or a dial
       bool handle_check = false;
       double handle_s = 0, s_hit = 0;
       switch (p.kind) {
@@ -172,23 +180,37 @@ void CameraSim::render(const hal::Pose& body, const hal::CameraInfo& info, hal::
         case kPrimObject: {
           const hal::ObjectClass* cls = hal::find_object_class(objects[p.index].cls);
           c = cls ? cls->colour : kUnknownObject;
+          const Object& obj = objects[p.index];
+          if (!obj.color.empty() || !obj.shows.empty()) {
+            painter.emplace(obj, c, hit.z0, hit.z1);
+            if (painter->plain()) painter.reset();
+            else painter->set_hit(p.box, {o.x + d.x * din, o.y + d.y * din}, hit.face, o);
+          }
           break;
         }
       }
       const bool in_handle_band = handle_check && std::abs(s_hit - handle_s) < 0.07;
       const double handle_z = in_handle_band ? doors[p.index].params().handle_height : 0;
       for (int v = v0; v <= v1; ++v) {
-        if (filled_[v]) continue;
-        filled_[v] = 1;
-        --remaining;
+        const double tr = (half - v) * k;  // the row's slope
+        double dv = din;                   // front face; a top or bottom face lies farther in
+        if (tr < 0 && h + tr * din > hit.z1) dv = (hit.z1 - h) / tr;
+        else if (tr > 0 && h + tr * din < hit.z0) dv = (hit.z0 - h) / tr;
+        if (filled_[v] && dv >= depth[v]) continue;
+        if (!filled_[v]) {
+          filled_[v] = 1;
+          --remaining;
+        }
+        depth[v] = static_cast<float>(dv);
+        max_depth = std::max(max_depth, dv);
         hal::Rgb cv = c;
+        if (painter) cv = painter->at(h + (half - v) * k * din);
         if (in_handle_band) {
           const double z = h + (half - v) * k * din;
           if (std::abs(z - handle_z) < 0.05) cv = hal::kDoorHandleColour;
         }
         put(v, cv, id);
       }
-      if (remaining == 0) break;
     }
     if (remaining == 0) continue;
     for (int v = 0; v < H; ++v) {
@@ -231,7 +253,7 @@ void CameraSim::draw_labels(hal::Image& img, const std::vector<uint16_t>& ids) {
   cv::Mat rgb(H, W, CV_8UC3, img.rgb.data());
   for (size_t i = 0; i < objects.size(); ++i) {
     const Bbox& b = boxes[i];
-    if (b.n < 150) continue;
+    if (b.n < 150 || !objects[i].shows.empty()) continue;  // a dial is its own label
     const hal::ObjectClass* cls = hal::find_object_class(objects[i].cls);
     const std::string text(cls ? cls->label : std::string_view(objects[i].cls));
     const int bw = b.u1 - b.u0 + 1, bh = b.v1 - b.v0 + 1;
@@ -252,6 +274,8 @@ void CameraSim::draw_labels(hal::Image& img, const std::vector<uint16_t>& ids) {
         const int u = ou + x, v = ov + y;
         if (u < 0 || v < 0 || u >= W || v >= H || !mask.at<uint8_t>(y, x)) continue;
         if (ids[static_cast<size_t>(v) * W + u] != want) continue;
+        const cv::Vec3b& under = rgb.at<cv::Vec3b>(v, u);
+        if (under[0] != col.r || under[1] != col.g || under[2] != col.b) continue;  // not over a colour band
         rgb.at<cv::Vec3b>(v, u) = ink;
       }
     ++stats_.labels;

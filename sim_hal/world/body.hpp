@@ -38,6 +38,8 @@ class Body {
   virtual void step(double dt, World& world) = 0;
   // World-frame end effector, for bodies with an arm.
   virtual std::optional<Vec3> end_effector() const { return std::nullopt; }
+  // Whether the gripper at the end effector is closed (bodies with an arm).
+  virtual bool gripper_closed() const { return false; }
 
   const BodyStats& stats() const { return stats_; }
 

@@ -3,7 +3,11 @@
 // success object reported within 1.0 m of the truth, every success room
 // entered and labelled (a room report from inside its polygon whose label
 // matches its type), every required door opened, termination declared, all
-// within the budget. On failure, names the paper's failure stage.
+// within the budget. Optional checks: every `picked` object picked up in the
+// world (by the pick rule) and no other item of its class picked instead;
+// every `report_time` clock reported (a report of it, as for objects, whose
+// label carries a time "H:MM") within kTimeTolerance minutes of what it
+// shows. On failure, names the paper's failure stage.
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +17,7 @@
 namespace dvlc::sim {
 
 constexpr double kFoundTolerance = 1.0;  // m
+constexpr int kTimeTolerance = 5;        // minutes, a reported clock time
 
 struct TargetReport {
   int robot = 0;
@@ -28,6 +33,12 @@ struct DoorReport {
   double time_s = 0;
 };
 
+struct PickReport {  // a world pick event
+  std::string object;  // object name
+  int robot = 0;
+  double time_s = 0;
+};
+
 struct ScoredTarget {
   std::string target;
   int by = -1;
@@ -38,7 +49,7 @@ struct ScoredTarget {
 struct MissionScore {
   bool success = false;
   std::optional<double> completion_time_s;
-  std::vector<ScoredTarget> found, rooms, doors_opened;
+  std::vector<ScoredTarget> found, rooms, doors_opened, picked, times_reported;
   std::vector<std::string> missing;  // targets never met
   std::optional<std::string> failure_stage;
 };
@@ -46,6 +57,7 @@ struct MissionScore {
 struct MissionEvidence {
   std::vector<TargetReport> reports;
   std::vector<DoorReport> doors;
+  std::vector<PickReport> picks;
   std::optional<double> termination_s;
   bool door_help_attempted = false;  // an assistance or opening job ran
   bool team_out_of_targets = false;  // robots ran out of candidates at the end
@@ -57,5 +69,7 @@ MissionScore score_mission(const Scenario& sc, const MissionEvidence& ev);
 // synonym-free substring match), case-insensitive.
 bool label_matches_object(const std::string& label, const Object& o);
 bool label_matches_room(const std::string& label, const Room& r);
+// The first "H:MM" time written in a text, as "3:40" (nullopt when none).
+std::optional<std::string> time_in_text(const std::string& text);
 
 }  // namespace dvlc::sim

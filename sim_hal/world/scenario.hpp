@@ -48,7 +48,7 @@ struct Object {
   double height = 0.5; // top of the object above the floor
   double yaw = 0;      // optional, radians
   std::string color;   // optional attribute ("red"), for appearance tasks
-  std::string shows;   // optional attribute (a clock's "10:10"), for reading tasks
+  std::string shows;   // optional attribute (a clock's "10:10", drawn as hands), for reading tasks
   SourceRef src;
 };
 
@@ -62,6 +62,8 @@ struct Success {
   std::vector<std::string> objects;       // object names
   std::vector<std::string> rooms;         // room names
   std::vector<std::string> doors_opened;  // door ids
+  std::vector<std::string> picked;        // object names a manipulator must pick up (optional)
+  std::vector<std::string> report_time;   // clock names whose shown time must be reported (optional)
 };
 
 struct Mission {

@@ -324,10 +324,12 @@ void Parser::parse_object(const YAML::Node& n, const std::string& path) {
     if (v) o.yaw = *v;
   }
   if (n["color"]) {
+    note(path + ".color", n["color"]);
     auto v = text(n["color"], path + ".color");
     if (v) o.color = *v;
   }
   if (n["shows"]) {
+    note(path + ".shows", n["shows"]);
     auto v = text(n["shows"], path + ".shows");
     if (v) o.shows = *v;
   }
@@ -390,10 +392,15 @@ void Parser::parse_mission(const YAML::Node& n, const std::string& path) {
     const std::string sp = path + ".success";
     note(sp, s);
     if (s.IsNull()) return;
-    if (!check_map(s, sp, {{"objects", false}, {"rooms", false}, {"doors_opened", false}})) return;
+    if (!check_map(s, sp,
+                   {{"objects", false}, {"rooms", false}, {"doors_opened", false}, {"picked", false},
+                    {"report_time", false}}))
+      return;
     parse_names(s, "objects", sp + ".objects", m.success.objects);
     parse_names(s, "rooms", sp + ".rooms", m.success.rooms);
     parse_names(s, "doors_opened", sp + ".doors_opened", m.success.doors_opened);
+    parse_names(s, "picked", sp + ".picked", m.success.picked);
+    parse_names(s, "report_time", sp + ".report_time", m.success.report_time);
   }
 }
 

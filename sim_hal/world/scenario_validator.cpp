@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 
+#include "hal/attribute_colours.hpp"
 #include "hal/object_vocabulary.hpp"
 #include "sim_hal/world/geometry.hpp"
 
@@ -155,6 +156,22 @@ class Validator {
         error(base + ".size", o.src.line, fmt::format("object '{}' needs a positive footprint [x, y] in metres", o.name));
       if (o.height <= 0)
         error(base + ".height", o.src.line, fmt::format("object '{}' needs a positive height in metres", o.name));
+      if (!o.color.empty() && !hal::find_attribute_colour(o.color)) {
+        std::string known;
+        for (const auto& c : hal::kAttributeColours) known += (known.empty() ? "" : ", ") + std::string(c.name);
+        error(base + ".color", o.src.line,
+              fmt::format("object '{}' has colour '{}', which the camera cannot paint; use one of {}", o.name, o.color,
+                          known));
+      }
+      if (!o.shows.empty()) {
+        if (o.cls != "clock")
+          error(base + ".shows", o.src.line,
+                fmt::format("object '{}' is a {}; only a clock shows a time (shows: \"H:MM\")", o.name, o.cls));
+        else if (!hal::parse_clock_time(o.shows))
+          error(base + ".shows", o.src.line,
+                fmt::format("clock '{}' shows '{}'; write a 12-hour time as \"H:MM\" (1..12, 00..59), e.g. \"3:40\"",
+                            o.name, o.shows));
+      }
       if (!inside_map(o.position)) {
         error(base + ".position", o.src.line,
               fmt::format("object '{}' at {} is outside the map size [{}, {}]", o.name, pt(o.position), s_.size.x, s_.size.y));
@@ -230,6 +247,12 @@ class Validator {
     targets(m.success.objects, "objects", "object (objects[].name)", [&](const std::string& n) { return s_.find_object(n); });
     targets(m.success.rooms, "rooms", "room (rooms[].name)", [&](const std::string& n) { return s_.find_room(n); });
     targets(m.success.doors_opened, "doors_opened", "door (doors[].id)", [&](const std::string& n) { return s_.find_door(n); });
+    targets(m.success.picked, "picked", "object (objects[].name)", [&](const std::string& n) { return s_.find_object(n); });
+    targets(m.success.report_time, "report_time", "clock showing a time (objects[].name with shows:)",
+            [&](const std::string& n) {
+              const Object* o = s_.find_object(n);
+              return o && !o->shows.empty();
+            });
   }
 
   const Scenario& s_;

@@ -87,6 +87,8 @@ std::string write_scenario_yaml(const Scenario& s) {
   y += "    objects: " + names(s.mission.success.objects) + "\n";
   y += "    rooms: " + names(s.mission.success.rooms) + "\n";
   y += "    doors_opened: " + names(s.mission.success.doors_opened) + "\n";
+  if (!s.mission.success.picked.empty()) y += "    picked: " + names(s.mission.success.picked) + "\n";
+  if (!s.mission.success.report_time.empty()) y += "    report_time: " + names(s.mission.success.report_time) + "\n";
   y += "  budget_s: " + num(s.mission.budget_s) + "\n";
   return y;
 }

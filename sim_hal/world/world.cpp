@@ -19,6 +19,8 @@ std::string WorldEvent::describe() const {
   char buf[256];
   if (kind == Kind::DoorOpened)
     std::snprintf(buf, sizeof buf, "t=%.2fs door %s opened by robot %d", hal::to_seconds(t), door.c_str(), robot);
+  else if (kind == Kind::Picked)
+    std::snprintf(buf, sizeof buf, "t=%.2fs object %s picked up by robot %d", hal::to_seconds(t), what.c_str(), robot);
   else
     std::snprintf(buf, sizeof buf, "t=%.2fs robot %d collided with %s at (%.2f, %.2f)", hal::to_seconds(t), robot,
                   what.c_str(), where.x, where.y);
@@ -171,6 +173,39 @@ void World::step() {
   }
   for (size_t i = 0; i < doors_.size(); ++i)
     if (doors_[i].step(dt)) obstacles_.update_box(door_panel_prim_[i], doors_[i].panel_box());
+  check_picks();
+}
+
+void World::check_picks() {
+  constexpr double kGraspMargin = 0.06;  // m around an item's box the fingers still close on it
+  picked_.resize(scenario_.objects.size(), false);
+  for (auto& b : bodies_) {
+    const bool closed = b->gripper_closed();
+    bool& was = gripper_was_closed_[b->robot_id()];
+    const bool closing = closed && !was;
+    was = closed;
+    const auto ee = b->end_effector();
+    if (!closing || !ee) continue;
+    int best = -1;
+    double best_d = 1e9;
+    for (size_t i = 0; i < scenario_.objects.size(); ++i) {
+      const Object& o = scenario_.objects[i];
+      const hal::ObjectClass* cls = hal::find_object_class(o.cls);
+      if (picked_[i] || !cls || cls->kind != hal::ObjectKind::Item) continue;
+      const double z0 = cls->mounted ? std::max(0.0, o.height - cls->extent) : 0.0;
+      if (ee->z < z0 - kGraspMargin || ee->z > o.height + kGraspMargin) continue;
+      // The end effector in the item's frame.
+      const double c = std::cos(o.yaw), s = std::sin(o.yaw), dx = ee->x - o.position.x, dy = ee->y - o.position.y;
+      const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
+      if (std::abs(lx) > o.size.x / 2 + kGraspMargin || std::abs(ly) > o.size.y / 2 + kGraspMargin) continue;
+      const double d = std::hypot(dx, dy);
+      if (d < best_d) best_d = d, best = static_cast<int>(i);
+    }
+    if (best < 0) continue;
+    picked_[best] = true;
+    const Object& o = scenario_.objects[best];
+    events_.push_back({WorldEvent::Kind::Picked, now(), b->robot_id(), "", o.position, o.name});
+  }
 }
 
 void World::run_for(hal::Duration d) {

@@ -29,13 +29,13 @@ struct WorldOptions {
 };
 
 struct WorldEvent {
-  enum class Kind { DoorOpened, Collision };
+  enum class Kind { DoorOpened, Collision, Picked };
   Kind kind = Kind::Collision;
   hal::Time t{0};
   int robot = -1;
   std::string door;   // DoorOpened: door id
   Vec2 where;         // Collision: body centre at the stop; DoorOpened: handle
-  std::string what;   // Collision: what was hit ("wall 3", "door garage_door", "object sofa")
+  std::string what;   // Collision: what was hit ("wall 3", "door garage_door", "object sofa"); Picked: object name
   std::string describe() const;
 };
 
@@ -73,6 +73,10 @@ class World {
   // Scripted opening (tests, oracle); records the event for `robot`.
   bool open_door(const std::string& id, int robot, int side = 1);
 
+  // The pick rule: a gripper closing with its end effector at a small item
+  // (ObjectKind::Item) picks it up; each item is picked once.
+  bool picked(size_t object_index) const { return object_index < picked_.size() && picked_[object_index]; }
+
   // Obstacles for rays and collisions; version() changes when a door moves.
   const ObstacleMap& obstacles() const { return obstacles_; }
   // First solid primitive a vertical cylinder overlaps, or nullopt.
@@ -93,6 +97,7 @@ class World {
  private:
   void build_obstacles();
   void place_open_leaves();
+  void check_picks();
 
   Scenario scenario_;
   WorldOptions options_;
@@ -103,6 +108,8 @@ class World {
   ObstacleMap obstacles_;
   std::vector<WorldEvent> events_;
   std::map<int, hal::Time> last_contact_;
+  std::map<int, bool> gripper_was_closed_;
+  std::vector<bool> picked_;
   WorldStats stats_;
 };
 

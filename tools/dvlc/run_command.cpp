@@ -71,6 +71,8 @@ void add_options(CLI::App* c, RunArgs& a) {
   c->add_flag("--quiet", a.quiet, "no progress line");
   c->add_option("--lidar", a.opt.lidar, "sim, or vlp16: the simulated LiDAR as VLP-16 packets over UDP loopback")
       ->check(CLI::IsMember({"sim", "vlp16"}));
+  c->add_flag("--direct-actuators", a.opt.direct_actuators,
+              "manipulator Base/Arm straight on the simulated body instead of CANopen drives on the memory bus");
 }
 }  // namespace
 

@@ -22,6 +22,7 @@
 #include "sim_hal/sim_robot.hpp"
 #include "sim_hal/world/mission_scorer.hpp"
 #include "sim_hal/world/scenario_loader.hpp"
+#include "tools/runner/can_manipulator.hpp"
 #include "tools/runner/gif_writer.hpp"
 #include "tools/runner/mission_setup.hpp"
 #include "tools/runner/reasoner_factory.hpp"
@@ -86,6 +87,7 @@ Report run_mission(const RunOptions& opt) {
   struct Member {
     std::unique_ptr<sim::SimRobot> robot;
     std::unique_ptr<Vlp16LoopbackLidar> vlp16;  // --lidar vlp16: the LiDAR the agent sees
+    std::unique_ptr<CanManipulator> can;  // the manipulator's Base/Arm over CAN (null: direct)
     std::unique_ptr<onboard::Reasoner> reasoner;
     std::unique_ptr<onboard::MemoryTeamLink> link;
     std::unique_ptr<onboard::AuthenticatedTeamLink> auth;  // the team file has a fleet_key_file (issue 9)
@@ -105,6 +107,11 @@ Report run_mission(const RunOptions& opt) {
     const auto scfg = mission_robot_config(*me, start.id);
     Member m;
     m.robot = sim::SimRobot::create(world, scfg);
+    if (me->description.robot_type != "drone" && !opt.direct_actuators) {
+      auto can = CanManipulator::attach(world, *m.robot);
+      if (!can.manipulator) throw std::runtime_error("robot " + std::to_string(start.id) + ": " + can.status.message);
+      m.can = std::move(can.manipulator);
+    }
     if (opt.lidar == "vlp16") m.vlp16 = route_lidar_through_vlp16(*m.robot, clock);  // issue 8
     m.reasoner = make_reasoner(opt, start.id, clock);
     m.link = std::make_unique<onboard::MemoryTeamLink>(bus, start.id);
@@ -124,6 +131,10 @@ Report run_mission(const RunOptions& opt) {
     }
     team.push_back(std::move(m));
   }
+  std::vector<CanManipulator*> cans;  // drives enabled before anything moves
+  for (auto& m : team)
+    if (m.can) cans.push_back(m.can.get());
+  if (auto st = bring_up(world, cans); !st) throw std::runtime_error(st.message);
   for (auto& m : team) m.agent->start_mission(sc.mission.instruction);
 
   std::unique_ptr<sim::TopdownRenderer> topdown;
@@ -143,7 +154,10 @@ Report run_mission(const RunOptions& opt) {
     return std::all_of(team.begin(), team.end(), [](const Member& m) { return m.agent->done(); });
   };
   while (world.time_s() < budget && !all_done()) {
-    for (int i = 0; i < steps_per_tick; ++i) world.step();
+    for (int i = 0; i < steps_per_tick; ++i) {
+      for (auto* c : cans) c->step();
+      world.step();
+    }
     for (auto& m : team) {
       m.agent->tick();
       const auto p = m.robot->body().pose();
@@ -172,6 +186,7 @@ Report run_mission(const RunOptions& opt) {
     }
   }
   for (auto& m : team) m.agent->halt();
+  for (auto* c : cans) c->halt();  // quick stop, drives at rest
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (opt.progress) std::fprintf(stderr, "\n");
 
@@ -208,6 +223,10 @@ Report run_mission(const RunOptions& opt) {
   rin.collisions = world.stats().collisions;
   rin.timeline = tl.events;
   Report r = mission_report(rin);
+  r["actuators"] = opt.direct_actuators ? "direct" : "can";
+  r["can"] = json::object();  // CAN bus stats of every manipulator, by robot id
+  for (auto& m : team)
+    if (m.can) r["can"][std::to_string(m.robot->config().id)] = m.can->stats();
 
   if (gif) gif->close();
   if (write) {

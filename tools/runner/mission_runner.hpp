@@ -31,6 +31,7 @@ struct RunOptions {
   bool progress = true;              // a progress line on stderr
   double control_period_s = 0.1;     // agents' tick
   std::optional<double> budget_s;    // default: the scenario's
+  bool direct_actuators = false;     // manipulator Base/Arm straight on the body, not over CAN
   std::string lidar = "sim";         // sim | vlp16: each robot's LiDAR as VLP-16 packets over UDP loopback
 };
 
