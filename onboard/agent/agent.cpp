@@ -1,4 +1,5 @@
 #include "onboard/agent/agent.hpp"
+#include "onboard/reasoning/scene_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -274,7 +275,7 @@ void Agent::broadcast_periodic() {
 
 Ticket Agent::submit(ReasonerRequest req, Pending p) {
   req.robot_id = cfg_.self.id;
-  if (cfg_.ablations.text_only) req.images.clear();
+  if (cfg_.ablations.text_only) make_text_only(req);  // detections as text, no images
   const Ticket t = reasoner_.submit(std::move(req));
   pending_[t] = std::move(p);
   return t;

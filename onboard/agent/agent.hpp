@@ -153,6 +153,22 @@ class Agent {
   void on_handle_grounding(const Pending& p, const Json& reply);
   void on_door_check(const Pending& p, const Json& reply);
   void requests_tick();
+  // agent_pick.cpp: picking objects up, for itself or for a teammate
+  void on_pick_request(int from, const AssistRequestMsg& m);
+  void request_pick(const std::string& object, hal::Vec2 where);
+  void start_pick_job(const std::string& object, hal::Vec2 where, uint32_t request_id, int requester);
+  void pick_tick();
+  void on_pick_grounding(const Pending& p, const Json& reply);
+  void finish_pick(bool success);
+  void pick_requests_tick();
+  struct PickRequest {
+    uint32_t id = 0;
+    std::string object;
+    hal::Vec2 position;
+    double sent_s = 0;
+    int attempts = 0;
+  };
+  std::vector<PickRequest> pick_requests_;
 
   AgentConfig cfg_;
   hal::RobotHal hal_;

@@ -1,6 +1,8 @@
 #include <memory>
 
+#include "tools/bench/bench_plan.hpp"
 #include "tools/bench/bench_runner.hpp"
+#include "tools/bench/capability_table.hpp"
 #include "tools/dvlc/commands.hpp"
 
 namespace dvlc::tools {
@@ -25,8 +27,21 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   c->add_flag("--text-only", a->base.ablations.text_only, "ablation: no images to the reasoner");
   c->add_flag("--no-progress", [a](int64_t) { a->progress = false; }, "no progress bar");
   a->base.pictures = false;
-  c->callback([a, budget, &exit_code] {
+  auto capability = std::make_shared<bool>(false);
+  c->add_flag("--capability", *capability,
+              "the capability tasks (paper, Table 3) with dvlc, no-capability and text-only: which method succeeds");
+  c->callback([a, budget, capability, c, &exit_code] {
     if (*budget > 0) a->base.budget_s = *budget;
+    if (*capability) {  // tools/bench/capability_table.cpp
+      CapabilityOptions co;
+      co.out_dir = a->out_dir;
+      co.base = a->base;
+      co.jobs = a->jobs > 0 ? a->jobs : 2;
+      if (c->count("--scenarios")) co.tasks = split_tokens(a->scenarios);
+      if (c->count("--seeds")) co.seeds = parse_seed_list(a->seeds);
+      exit_code = run_capability_table(co);
+      return;
+    }
     exit_code = run_bench(*a);
   });
 }

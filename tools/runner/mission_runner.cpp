@@ -193,6 +193,8 @@ Report run_mission(const RunOptions& opt) {
   for (const auto& e : world.events())
     if (e.kind == sim::WorldEvent::Kind::DoorOpened)
       tl.evidence.doors.push_back({e.door, e.robot, hal::to_seconds(e.t)});
+    else if (e.kind == sim::WorldEvent::Kind::Picked)
+      tl.evidence.picks.push_back({e.what, e.robot, hal::to_seconds(e.t)});
   tl.evidence.door_help_attempted = tl.door_jobs;
   tl.evidence.team_out_of_targets = std::all_of(team.begin(), team.end(), [](const Member& m) {
     return m.agent->status().mode == onboard::Mode::Explore && !m.agent->status().target;
