@@ -59,6 +59,13 @@ class BandOcTree : public octomap::OcTree {
   }
 };
 
+// floor() for coordinates in key units (well inside int range), without a
+// library call.
+inline int fast_floor(double v) {
+  const int i = static_cast<int>(v);
+  return i - (v < i ? 1 : 0);
+}
+
 constexpr int kMaxLevels = 62;               // band voxels per column (bits of a mask)
 constexpr uint64_t kEndBelow = uint64_t{1} << 62;  // endpoint marks outside the band
 constexpr uint64_t kEndAbove = uint64_t{1} << 63;
@@ -200,8 +207,8 @@ struct OccupancyMapper::Impl {
   // resolution): every voxel the segment passes through but b's own, as
   // OctoMap's computeRayKeys. Columns off the grid are skipped.
   void mark_free_segment(double ax, double ay, double az, double bx, double by, double bz) {
-    int kx = static_cast<int>(std::floor(ax)), ky = static_cast<int>(std::floor(ay));
-    const int ex = static_cast<int>(std::floor(bx)), ey = static_cast<int>(std::floor(by));
+    int kx = fast_floor(ax), ky = fast_floor(ay);
+    const int ex = fast_floor(bx), ey = fast_floor(by);
     const double dx = bx - ax, dy = by - ay, dz = bz - az;
     const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
     constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -214,7 +221,7 @@ struct OccupancyMapper::Impl {
       tmy = (ky + (dy > 0 ? 1 : 0) - ay) / dy;
       tdy = 1.0 / std::abs(dy);
     }
-    const int end_lvl = static_cast<int>(std::floor(bz)) + lvl_of_key;
+    const int end_lvl = fast_floor(bz) + lvl_of_key;
     const int W = grid.width(), H = grid.height();
     double s_in = 0;
     const int max_steps = std::abs(ex - kx) + std::abs(ey - ky) + 1;
@@ -222,8 +229,8 @@ struct OccupancyMapper::Impl {
       const bool last = (kx == ex && ky == ey) || step == max_steps;
       const double s_out = last ? 1.0 : std::min(1.0, std::min(tmx, tmy));
       const double z0 = az + dz * s_in, z1 = az + dz * s_out;
-      int l0 = static_cast<int>(std::floor(std::min(z0, z1))) + lvl_of_key;
-      int l1 = static_cast<int>(std::floor(std::max(z0, z1))) + lvl_of_key;
+      int l0 = fast_floor(std::min(z0, z1)) + lvl_of_key;
+      int l1 = fast_floor(std::max(z0, z1)) + lvl_of_key;
       const int cx = kx + cx_of_key, cy = ky + cy_of_key;
       if (l1 >= 0 && l0 < nz && cx >= 0 && cy >= 0 && cx < W && cy < H) {
         l0 = std::max(l0, 0);
@@ -324,8 +331,9 @@ void OccupancyMapper::insert_scan(const hal::LidarScan& scan, const hal::Pose& p
   // Occupied wins over free within one scan (as in OctoMap's insertPointCloud).
   for (uint32_t i : m.touched) {
     const uint64_t o = m.scan_occ[i];
-    uint64_t fr = m.scan_free[i] & ~o;
-    uint64_t ob = o;
+    // Saturated voxels observed as they already are cannot change.
+    uint64_t fr = m.scan_free[i] & ~o & ~(m.sat[i] & ~m.occ[i]);
+    uint64_t ob = o & ~(m.sat[i] & m.occ[i]);
     while (fr) {
       m.apply_voxel(i, std::countr_zero(fr), false);
       fr &= fr - 1;
