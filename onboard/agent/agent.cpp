@@ -108,7 +108,19 @@ void Agent::tick() {
   }
   motion_.update(mapper_->grid(), pose_, now_s());
   if (phase_ == Phase::Allocating) allocation_tick();
-  if (phase_ != Phase::Running) return;
+  if (phase_ != Phase::Running) {
+    // Heard while waiting: a restarted robot is noticed and brought up to date.
+    const double t = now_s();
+    if (t - last_state_s_ >= cfg_.state_period_s) {
+      last_state_s_ = t;
+      RobotStateMsg s;
+      s.pose = pose_;
+      s.mode = "idle";
+      s.steps = steps_;
+      link_.publish(s);
+    }
+    return;
+  }
   broadcast_periodic();
   perception_tick();
   rooms_tick();
@@ -168,8 +180,13 @@ void Agent::handle(const Envelope& e) {
   auto it = team_.find(e.sender);
   if (it == team_.end()) return;  // not in our team: ignored
   Teammate& mate = it->second;
+  const bool back = mate.lost;
   mate.heard_s = now_s();
   mate.lost = false;
+  if (back) {
+    emit(AgentEventKind::TeammateBack, "robot " + std::to_string(e.sender), {mate.pose.x, mate.pose.y});
+    if (phase_ == Phase::Running) catch_up_teammate();
+  }
   std::visit(
       [&](const auto& m) {
         using T = std::decay_t<decltype(m)>;
@@ -254,6 +271,14 @@ void Agent::handle(const Envelope& e) {
 
 void Agent::broadcast_periodic() {
   const double t = now_s();
+  // Checked every tick, so a silent teammate is presumed lost right at teammate_silence_s.
+  for (auto& [id, m] : team_)
+    if (m.heard_s >= 0 && t - m.heard_s > cfg_.teammate_silence_s && !m.lost) {
+      m.lost = true;
+      m.goal.reset();
+      history_.add(cfg_.self.id, "lost contact with robot " + std::to_string(id));
+      emit(AgentEventKind::TeammateLost, "robot " + std::to_string(id), {m.pose.x, m.pose.y});
+    }
   if (t - last_state_s_ < cfg_.state_period_s) return;
   last_state_s_ = t;
   RobotStateMsg s;
@@ -265,12 +290,27 @@ void Agent::broadcast_periodic() {
   link_.publish(s);
   auto delta = mapper_->take_delta();
   if (delta.cell_count > 0) link_.publish(delta);
-  for (auto& [id, m] : team_)
-    if (m.heard_s >= 0 && t - m.heard_s > cfg_.teammate_silence_s && !m.lost) {
-      m.lost = true;
-      m.goal.reset();
-      history_.add(cfg_.self.id, "lost contact with robot " + std::to_string(id));
-    }
+}
+
+void Agent::catch_up_teammate() {
+  // A teammate presumed lost is heard again: restarted (it knows nothing) or
+  // out of reach for a while (it missed messages). The mission and the plan
+  // (leader), every discovery known here and this robot's whole map and goal
+  // go out again; receivers merge them as they would the originals.
+  if (cfg_.self.id == cfg_.leader) {
+    link_.publish(MissionMsg{mission_, cfg_.leader});
+    if (!task_assign_.empty()) link_.publish(AllocationAccepted{task_assign_, {}});
+  }
+  for (const auto& f : history_.found())
+    link_.publish(DiscoveryMsg{found_statement(f.target, f.is_room, f.position), f.target, f.is_room, f.position});
+  const GridMap& g = mapper_->grid();
+  std::vector<std::pair<uint32_t, Cell>> cells;
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x)
+      if (const Cell c = mapper_->own_at({x, y}); c != Cell::Unknown)
+        cells.emplace_back(static_cast<uint32_t>(g.index({x, y})), c);
+  if (!cells.empty()) link_.publish(encode_delta(cells));
+  link_.publish(GoalMsg{goal_.has_value(), goal_ ? goal_->position : hal::Vec2{}});
 }
 
 Ticket Agent::submit(ReasonerRequest req, Pending p) {
@@ -298,7 +338,9 @@ void Agent::poll_reasoner() {
     it = pending_.erase(it);
     if (!r->ok) {
       emit(AgentEventKind::Fallback, std::string(prompt_type_name(p.type)) + ": " + r->error);
-      if (p.purpose == "explore") wait_until_s_ = now_s() + 1.0;
+      // The model is unreachable or timed out: explore on the geometric choice
+      // meanwhile (the next decision asks the model again).
+      if (p.purpose == "explore" && !job_ && !goal_) explore_geometric();
       continue;
     }
     on_reply(p, *r);

@@ -117,6 +117,7 @@ class Agent {
   void receive_messages();
   void handle(const Envelope& e);
   void broadcast_periodic();
+  void catch_up_teammate();  // re-sends what a teammate back from lost missed
   void poll_reasoner();
   void on_reply(const Pending& p, const ReasonerReply& r);
   Ticket submit(ReasonerRequest req, Pending p);
@@ -145,6 +146,7 @@ class Agent {
   void on_exploration(const Json& reply);
   bool conflicts(hal::Vec2 p) const;
   void go_explore(const Candidate& c);
+  void explore_geometric();  // the greedy choice (baseline; model unavailable)
   // agent_assist.cpp
   void assist_tick();
   void on_assist_request(int from, const AssistRequestMsg& m);

@@ -18,6 +18,8 @@ const char* to_string(AgentEventKind k) {
     case AgentEventKind::DoorOpened: return "door_opened";
     case AgentEventKind::Termination: return "termination";
     case AgentEventKind::Fallback: return "fallback";
+    case AgentEventKind::TeammateLost: return "teammate_lost";
+    case AgentEventKind::TeammateBack: return "teammate_back";
   }
   return "?";
 }

@@ -19,6 +19,8 @@ enum class AgentEventKind {
   DoorOpened,    // this robot opened a door
   Termination,   // declared the mission over (detail: reason)
   Fallback,      // a reasoner reply was replaced or a stage failed (detail: why)
+  TeammateLost,  // a teammate went silent and is presumed lost (detail: "robot N")
+  TeammateBack,  // a teammate presumed lost is heard again (detail: "robot N")
 };
 
 struct AgentEvent {

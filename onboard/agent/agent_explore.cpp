@@ -144,24 +144,26 @@ void Agent::explore_tick() {
   if (cycle_times_.samples_ms.size() < 100000) cycle_times_.samples_ms.push_back(ms);
 }
 
+void Agent::explore_geometric() {
+  // Geometric greedy: the candidate with the highest expected coverage.
+  const Candidate* best = nullptr;
+  double best_cov = -1;
+  for (int pass = 0; pass < 2 && !best; ++pass)
+    for (const auto& c : offered_) {
+      if (pass == 0 && conflicts(c.position)) continue;
+      const double cov = expected_coverage(mapper_->grid(), c.position, kCoverageRadius);
+      if (cov > best_cov) {
+        best_cov = cov;
+        best = &c;
+      }
+    }
+  if (best) go_explore(*best);
+  else wait_until_s_ = now_s() + 1.0;
+}
+
 void Agent::choose_target(std::vector<Candidate> cands) {
   offered_ = std::move(cands);
-  if (cfg_.policy == Policy::Greedy) {
-    // Geometric greedy: the candidate with the highest expected coverage.
-    const Candidate* best = nullptr;
-    double best_cov = -1;
-    for (int pass = 0; pass < 2 && !best; ++pass)
-      for (const auto& c : offered_) {
-        if (pass == 0 && conflicts(c.position)) continue;
-        const double cov = expected_coverage(mapper_->grid(), c.position, kCoverageRadius);
-        if (cov > best_cov) {
-          best_cov = cov;
-          best = &c;
-        }
-      }
-    if (best) go_explore(*best);
-    return;
-  }
+  if (cfg_.policy == Policy::Greedy) return explore_geometric();
   ExplorationRequest req;
   for (const auto& c : offered_) {
     req.candidate_ids.push_back(c.id);
@@ -183,9 +185,9 @@ void Agent::on_exploration(const Json& reply) {
   for (const auto& c : offered_) offered.candidate_ids.push_back(c.id);
   auto r = parse_exploration(reply, offered);
   if (!r.ok()) {
+    // No usable choice from the model: the geometric one, so the robot keeps exploring.
     emit(AgentEventKind::Fallback, "exploration: " + r.error);
-    wait_until_s_ = now_s() + 1.0;
-    return;
+    return explore_geometric();
   }
   const Candidate* chosen = nullptr;
   for (const auto& c : offered_)

@@ -79,6 +79,10 @@ bool DoorModel::observe_end_effector(int robot, const Vec3& ee) {
   if (off >= g.closest + params_.pull_distance) {
     const int side = g.side;
     grasps_.clear();
+    if (failed_pulls_ + 1 < params_.pulls_to_open) {
+      ++failed_pulls_;  // the latch held: the handle slips out of the grasp
+      return false;
+    }
     open(side);
     return true;
   }

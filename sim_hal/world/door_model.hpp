@@ -47,6 +47,9 @@ struct DoorParams {
   double handle_offset = 0.06;
   double grasp_radius = 0.15;
   double pull_distance = 0.2;
+  // Pulls that open the door (fault injection: a sticky latch). With N > 1
+  // the first N-1 complete pulls release the handle and leave it closed.
+  int pulls_to_open = 1;
 };
 
 enum class DoorPhase { Closed, Opening, Open };
@@ -80,6 +83,7 @@ class DoorModel {
   // One end-effector sample of robot `robot`; true when it opens the door.
   bool observe_end_effector(int robot, const Vec3& ee);
   bool engaged(int robot) const;
+  int failed_pulls() const { return failed_pulls_; }  // pulls the latch held
   // Starts the swing towards `side` (no-op unless closed).
   void open(int side);
   // The side an already open door's leaf stands on (set up only).
@@ -101,6 +105,7 @@ class DoorModel {
   double angle_ = 0;
   int side_ = 1;
   std::map<int, Grasp> grasps_;
+  int failed_pulls_ = 0;
 };
 
 }  // namespace dvlc::sim

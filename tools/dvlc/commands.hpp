@@ -8,5 +8,6 @@ void add_run_command(CLI::App& app, int& exit_code);
 void add_demo_command(CLI::App& app, int& exit_code);
 void add_vlm_serve_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
+void add_faults_command(CLI::App& app, int& exit_code);
 
 }  // namespace dvlc::tools

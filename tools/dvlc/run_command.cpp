@@ -14,6 +14,7 @@ struct RunArgs {
   double budget_s = 0;
   std::string policy = "dvlc";
   bool no_pictures = false, quiet = false;
+  std::string fault;  // NAME[:ARG] (issue 9)
 };
 
 void print_outcome(const Report& r, const std::string& out) {
@@ -38,6 +39,14 @@ int execute(const RunArgs& a) {
   opt.pictures = !a.no_pictures;
   opt.progress = !a.quiet;
   if (a.budget_s > 0) opt.budget_s = a.budget_s;
+  if (!a.fault.empty()) {
+    std::string err;
+    opt.fault = parse_fault(a.fault, &err);
+    if (!opt.fault) {
+      std::cerr << "dvlc run: " << err << "\n";
+      return 2;
+    }
+  }
   try {
     const Report r = run_mission(opt);
     print_outcome(r, opt.out_dir);
@@ -69,6 +78,7 @@ void add_options(CLI::App* c, RunArgs& a) {
   c->add_option("--budget", a.budget_s, "sim-time budget (s); default: the scenario's budget_s");
   c->add_flag("--no-pictures", a.no_pictures, "skip mini-maps and the animation");
   c->add_flag("--quiet", a.quiet, "no progress line");
+  c->add_option("--fault", a.fault, "inject a fault, NAME[:ARG]: " + fault_forms());
   c->add_option("--lidar", a.opt.lidar, "sim, or vlp16: the simulated LiDAR as VLP-16 packets over UDP loopback")
       ->check(CLI::IsMember({"sim", "vlp16"}));
   c->add_flag("--direct-actuators", a.opt.direct_actuators,

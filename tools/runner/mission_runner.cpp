@@ -23,6 +23,7 @@
 #include "sim_hal/world/mission_scorer.hpp"
 #include "sim_hal/world/scenario_loader.hpp"
 #include "tools/runner/can_manipulator.hpp"
+#include "tools/runner/fault_session.hpp"
 #include "tools/runner/gif_writer.hpp"
 #include "tools/runner/mission_setup.hpp"
 #include "tools/runner/reasoner_factory.hpp"
@@ -80,10 +81,13 @@ Report run_mission(const RunOptions& opt) {
 
   sim::WorldOptions wopt;
   wopt.seed = opt.seed;
+  auto faults = opt.fault ? std::make_unique<FaultSession>(*opt.fault, opt.seed) : nullptr;  // issue 9
+  if (faults) faults->configure_world(wopt);
   sim::World world(sc, wopt);
   const hal::Clock& clock = world.clock();
 
   onboard::MemoryTeamBus bus(clock, hal::from_seconds(opt.link_latency_s), opt.link_loss, opt.seed * 7919 + 1);
+  if (faults) faults->configure_bus(bus, opt.link_latency_s);
   struct Member {
     std::unique_ptr<sim::SimRobot> robot;
     std::unique_ptr<Vlp16LoopbackLidar> vlp16;  // --lidar vlp16: the LiDAR the agent sees
@@ -92,6 +96,7 @@ Report run_mission(const RunOptions& opt) {
     std::unique_ptr<onboard::MemoryTeamLink> link;
     std::unique_ptr<onboard::AuthenticatedTeamLink> auth;  // the team file has a fleet_key_file (issue 9)
     std::unique_ptr<onboard::Agent> agent;
+    std::function<std::unique_ptr<onboard::Agent>()> make_agent;  // a fresh agent (fault: restart)
     std::vector<hal::Vec2> track;
   };
   std::vector<Member> team;
@@ -114,14 +119,20 @@ Report run_mission(const RunOptions& opt) {
     }
     if (opt.lidar == "vlp16") m.vlp16 = route_lidar_through_vlp16(*m.robot, clock);  // issue 8
     m.reasoner = make_reasoner(opt, start.id, clock);
+    if (faults) m.reasoner = faults->wrap_reasoner(start.id, std::move(m.reasoner), clock);
     m.link = std::make_unique<onboard::MemoryTeamLink>(bus, start.id);
     if (!team_cfg.fleet_key_file.empty()) {  // team messages authenticated (issue 9)
       std::string err;
       m.auth = onboard::AuthenticatedTeamLink::open(*m.link, team_cfg.fleet_key_file, clock, {}, &err);
       if (!m.auth) throw std::runtime_error(err);
     }
-    m.agent = std::make_unique<onboard::Agent>(agent_config(team_cfg, *me, sc, opt), m.robot->hal(), *m.reasoner,
-                                               m.auth ? static_cast<onboard::TeamLink&>(*m.auth) : *m.link, sink);
+    m.make_agent = [&, me, h = faults ? faults->wrap_hal(start.id, m.robot->hal(), clock) : m.robot->hal(),
+                    rs = m.reasoner.get(),
+                    ln = m.auth ? static_cast<onboard::TeamLink*>(m.auth.get()) : m.link.get()] {
+      return std::make_unique<onboard::Agent>(agent_config(team_cfg, *me, sc, opt), h, *rs,
+                                               *ln, sink);
+    };
+    m.agent = m.make_agent();
     if (write && opt.pictures) {
       const std::string dir = (fs::path(opt.out_dir) / "minimaps").string();
       const int id = start.id;
@@ -151,14 +162,29 @@ Report run_mission(const RunOptions& opt) {
   const int steps_per_tick = std::max(1, static_cast<int>(std::lround(opt.control_period_s / hal::to_seconds(world.dt()))));
   double next_frame = 0, next_progress_wall = 1.0;
   auto all_done = [&] {
-    return std::all_of(team.begin(), team.end(), [](const Member& m) { return m.agent->done(); });
+    return std::all_of(team.begin(), team.end(), [&](const Member& m) {
+      return m.agent->done() || (faults && faults->dead(m.robot->config().id));
+    });
   };
+  FaultSession::TeamControl fault_control{
+      [&](int id) {
+        for (auto& m : team)
+          if (m.robot->config().id == id) m.agent->halt();
+        bus.set_down(id, true);
+      },
+      [&](int id) {
+        bus.set_down(id, false);
+        for (auto& m : team)
+          if (m.robot->config().id == id) m.agent = m.make_agent();
+      }};
   while (world.time_s() < budget && !all_done()) {
+    if (faults) faults->step(world.time_s(), fault_control);
     for (int i = 0; i < steps_per_tick; ++i) {
       for (auto* c : cans) c->step();
       world.step();
     }
     for (auto& m : team) {
+      if (faults && faults->down(m.robot->config().id)) continue;
       m.agent->tick();
       const auto p = m.robot->body().pose();
       if (m.track.empty() || std::hypot(m.track.back().x - p.x, m.track.back().y - p.y) > 0.2) m.track.push_back({p.x, p.y});
@@ -229,6 +255,11 @@ Report run_mission(const RunOptions& opt) {
   r["can"] = json::object();  // CAN bus stats of every manipulator, by robot id
   for (auto& m : team)
     if (m.can) r["can"][std::to_string(m.robot->config().id)] = m.can->stats();
+  if (faults) {
+    std::map<int, const onboard::Agent*> agents;
+    for (auto& m : team) agents[m.robot->config().id] = m.agent.get();
+    r["fault"] = faults->report(r["timeline"], sc, world, agents, bus.dropped());
+  }
 
   if (gif) gif->close();
   if (write) {

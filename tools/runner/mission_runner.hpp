@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "onboard/agent/agent_config.hpp"
+#include "tools/runner/fault_plan.hpp"
 
 namespace dvlc::tools {
 
@@ -31,6 +32,7 @@ struct RunOptions {
   bool progress = true;              // a progress line on stderr
   double control_period_s = 0.1;     // agents' tick
   std::optional<double> budget_s;    // default: the scenario's
+  std::optional<FaultPlan> fault;    // what goes wrong (issue 9; dvlc run --fault, dvlc faults)
   bool direct_actuators = false;     // manipulator Base/Arm straight on the body, not over CAN
   std::string lidar = "sim";         // sim | vlp16: each robot's LiDAR as VLP-16 packets over UDP loopback
 };
