@@ -9,7 +9,9 @@ int main(int argc, char** argv) {
   dvlc::tools::add_demo_command(app, exit_code);
   dvlc::tools::add_vlm_serve_command(app, exit_code);
   dvlc::tools::add_bench_command(app, exit_code);
-  dvlc::tools::add_faults_command(app, exit_code);
+  dvlc::tools::add_launch_command(app, exit_code);
+  dvlc::tools::add_mission_command(app, exit_code);
+  dvlc::tools::add_status_command(app, exit_code);
   CLI11_PARSE(app, argc, argv);
   return exit_code;
 }

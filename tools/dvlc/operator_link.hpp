@@ -1,0 +1,27 @@
+#pragma once
+// The operator's side of the team link (dvlc launch, mission, status): a DDS
+// participant on the team domain as robot kOperatorId or kStatusOperatorId.
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "onboard/team/dds_team_link.hpp"
+
+namespace dvlc::tools {
+
+struct OperatorLinkOptions {
+  int domain = 0;
+  std::string cyclonedds;  // "" = config/cyclonedds.xml next to the team file
+  std::string team_file;   // "" = config/team.yaml
+};
+
+// Opens the link; throws std::runtime_error with what to fix.
+std::unique_ptr<onboard::DdsTeamLink> open_operator_link(const OperatorLinkOptions& o, int self_id,
+                                                         const hal::Clock& clock, std::vector<int>* team_ids = nullptr,
+                                                         int* leader = nullptr);
+// Waits until `robots` teammates are alive (or the timeout), then publishes
+// the mission; returns how many robots were alive when it was sent.
+int send_mission(onboard::DdsTeamLink& link, const std::string& instruction, int leader, int robots,
+                 std::chrono::milliseconds timeout);
+
+}  // namespace dvlc::tools
