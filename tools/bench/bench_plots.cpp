@@ -1,5 +1,7 @@
 #include "tools/bench/bench_plots.hpp"
 
+#include "tools/bench/bench_png_plot.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -13,10 +15,7 @@ namespace {
 
 using json = nlohmann::json;
 
-struct Bar {
-  std::string group, series;
-  double value = 0, whisker = 0;
-};
+using Bar = PlotBar;
 
 const char* kColours[] = {"#8c8c8c", "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd"};
 
@@ -75,7 +74,7 @@ bool write(const std::filesystem::path& p, const std::string& text) {
 
 }  // namespace
 
-bool write_bench_plots(const json& table, const std::string& dir) {
+std::vector<PlotSpec> bench_plot_specs(const json& table) {
   std::vector<Bar> ct, sr, steps;
   for (const auto& r : table) {
     const std::string g = r["group"].get<std::string>(), p = r["policy"].get<std::string>();
@@ -83,10 +82,18 @@ bool write_bench_plots(const json& table, const std::string& dir) {
     sr.push_back({g, p, r["sr_pct"].get<double>(), 0});
     for (const auto& [id, n] : r["sn"].items()) steps.push_back({g + " " + p, "SN" + id, n.get<double>(), 0});
   }
+  return {{"plot_completion_time", "Completion time (successful trials, mean +- std)", "sim s", ct},
+          {"plot_success_rate", "Success rate", "%", sr},
+          {"plot_steps_per_robot", "High-level steps per robot (successful trials)", "steps", steps}};
+}
+
+bool write_bench_plots(const json& table, const std::string& dir) {
   const std::filesystem::path d(dir);
-  bool ok = write(d / "plot_completion_time.svg", bar_chart("Completion time (successful trials, mean +- std)", "sim s", ct));
-  ok = write(d / "plot_success_rate.svg", bar_chart("Success rate", "%", sr)) && ok;
-  ok = write(d / "plot_steps_per_robot.svg", bar_chart("High-level steps per robot (successful trials)", "steps", steps)) && ok;
+  bool ok = true;
+  for (const auto& spec : bench_plot_specs(table)) {
+    ok = write(d / (spec.stem + ".svg"), bar_chart(spec.title, spec.unit, spec.bars)) && ok;
+    ok = write_png_bar_chart(spec, (d / (spec.stem + ".png")).string()) && ok;
+  }
   return ok;
 }
 

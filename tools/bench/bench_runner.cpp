@@ -1,6 +1,7 @@
 #include "tools/bench/bench_runner.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "onboard/daemon/team_config.hpp"
 #include "sim_hal/world/scenario_loader.hpp"
 #include "tools/bench/bench_plots.hpp"
+#include "tools/bench/bench_policy.hpp"
 #include "tools/bench/bench_table.hpp"
 #include "tools/bench/lower_bound.hpp"
 
@@ -55,9 +57,11 @@ int run_bench(const BenchOptions& opt) {
     if (opt.out_dir.empty()) throw std::runtime_error("--out is required");
     fs::create_directories(opt.out_dir);
     const auto seeds = parse_seed_list(opt.seeds);
-    const auto policies = split_tokens(opt.policies);
+    auto policies = split_tokens(opt.policies);
+    if (opt.ablations) policies = with_ablations(std::move(policies));
     for (const auto& p : policies)
-      if (p != "greedy" && p != "dvlc") throw std::runtime_error(fmt::format("unknown policy '{}' (greedy, dvlc)", p));
+      if (!parse_bench_policy(p))
+        throw std::runtime_error(fmt::format("unknown policy '{}' ({})", p, fmt::join(bench_policy_names(), ", ")));
     const auto scenarios = expand_scenarios(split_tokens(opt.scenarios), opt.out_dir);
     const auto trials = plan_trials(scenarios, seeds, policies, opt.out_dir);
 
@@ -87,6 +91,7 @@ int run_bench(const BenchOptions& opt) {
       const auto& lb = bounds[trials[i].scenario.label];
       r["scenario_label"] = trials[i].scenario.label;
       r["group"] = trials[i].scenario.group;
+      r["policy"] = trials[i].policy;  // the bench's name (ablation rows are dvlc runs)
       r["lower_bound_s"] = lb.time_s ? json(*lb.time_s) : json();
       r.erase("timeline");
       all.push_back(r);
@@ -102,7 +107,7 @@ int run_bench(const BenchOptions& opt) {
     ok = write_bench_plots(table, opt.out_dir) && ok;
     std::cout << format_table_text(table) << "\nTiming (wall clock, not part of the comparison):\n"
               << format_timing_text(timing)
-              << fmt::format("\nwrote {0}/results.json, {0}/results.csv, {0}/results.md, {0}/plot_*.svg; trials in {0}/trials/\n", opt.out_dir);
+              << fmt::format("\nwrote {0}/results.json, {0}/results.csv, {0}/results.md, {0}/plot_*.{{svg,png}}; trials in {0}/trials/\n", opt.out_dir);
     if (!ok) {
       std::cerr << "dvlc bench: could not write the results in " << opt.out_dir << "\n";
       return 1;

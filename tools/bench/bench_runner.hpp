@@ -11,7 +11,8 @@ namespace dvlc::tools {
 struct BenchOptions {
   std::string scenarios = "home,hospital,ruins";
   std::string seeds = "1-10";
-  std::string policies = "greedy,dvlc";
+  std::string policies = "greedy,dvlc";  // names of bench_policy.hpp
+  bool ablations = false;                 // add the dvlc-nocap and dvlc-textonly rows
   std::string out_dir;
   int jobs = 0;                  // 0 = number of cores
   double trial_timeout_s = 300;  // wall clock per trial

@@ -14,6 +14,8 @@
 
 #include <fmt/format.h>
 
+#include "tools/bench/bench_policy.hpp"
+
 namespace dvlc::tools {
 
 namespace fs = std::filesystem;
@@ -37,7 +39,11 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(50);
     RunOptions o = opt.base;
     o.scenario = t.scenario.path;
     o.seed = t.seed;
-    o.policy = t.policy == "greedy" ? onboard::Policy::Greedy : onboard::Policy::Dvlc;
+    const auto pol = parse_bench_policy(t.policy);
+    if (!pol) throw std::runtime_error("unknown policy " + t.policy);
+    o.policy = pol->policy;
+    o.ablations.no_capability_awareness = o.ablations.no_capability_awareness || pol->ablations.no_capability_awareness;
+    o.ablations.text_only = o.ablations.text_only || pol->ablations.text_only;
     o.out_dir = t.out_dir;
     o.progress = false;
     run_mission(o);  // writes report.json

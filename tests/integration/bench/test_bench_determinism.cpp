@@ -69,5 +69,6 @@ TEST(BenchDeterminism, SameCommandSameTable) {
   EXPECT_TRUE(fs::exists(dir / "a" / "results.csv"));
   EXPECT_TRUE(fs::exists(dir / "a" / "results.md"));
   EXPECT_TRUE(fs::exists(dir / "a" / "plot_completion_time.svg"));
+  EXPECT_TRUE(fs::exists(dir / "a" / "plot_completion_time.png"));
   fs::remove_all(dir);
 }
