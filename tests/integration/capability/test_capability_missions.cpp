@@ -1,6 +1,6 @@
 // The paper's capability tasks (Table 3) as missions: full D-VLC solves all
 // three from camera pixels; without capability awareness nobody able is asked
-// to pick; text-only reasoning cannot read a clock.
+// to pick; text-only reasoning (detections as text) cannot read a clock.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -35,11 +35,22 @@ TEST_P(CapabilityTask, FullDvlcSucceeds) {
 
 INSTANTIATE_TEST_SUITE_P(Tasks, CapabilityTask, ::testing::Values("appearance_grasp", "relation_grasp", "clock_reading"));
 
-TEST(CapabilityAblation, WithoutCapabilityAwarenessTheGraspFails) {
+namespace {
+int pick_requests(const tools::Report& r) {
+  int n = 0;
+  for (const auto& e : r["timeline"]) n += e["event"] == "assist_request" && e["detail"] == "pick_up";
+  return n;
+}
+}  // namespace
+
+// Without capability awareness a drone that grounds the object never asks
+// the manipulator; the grasp happens only if the manipulator grounds it
+// itself (so success is not asserted either way: it depends on who sees it).
+TEST(CapabilityAblation, WithoutCapabilityAwarenessNobodyIsAskedToPick) {
   onboard::Ablations a;
   a.no_capability_awareness = true;
-  const auto r = run("appearance_grasp", a);
-  EXPECT_FALSE(r["success"].get<bool>());
+  EXPECT_EQ(pick_requests(run("relation_grasp", a)), 0);
+  EXPECT_GT(pick_requests(run("relation_grasp")), 0);
 }
 
 TEST(CapabilityAblation, TextOnlyCannotReadTheClock) {
