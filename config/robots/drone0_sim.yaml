@@ -18,9 +18,7 @@ reasoner:
   latency_s: 0.5
 sensors:
   lidar:
-    driver: vlp16           # the world emits VLP-16 packets for this robot on loopback
-    bind: 127.0.0.1
-    port: 2368
+    driver: sim             # hal: sim: sweeps come from dvlc-world over the simulator link
     max_range: 20.0
   cameras:                  # rendered by the world; names and geometry as on the real drone
     - {name: front, yaw_offset_deg: 0, hfov_deg: 90, width: 320, height: 240}

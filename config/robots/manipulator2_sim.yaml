@@ -17,15 +17,16 @@ reasoner:
   latency_s: 0.5
 can:
   bus: udp:239.0.0.2:20002        # one group per robot
-  master: {node_id: 127, heartbeat_period_ms: 100}
+  # Lockstep with the world at 0.1 s per tick: the master hears the drives once a tick.
+  master: {node_id: 127, heartbeat_period_ms: 100, sdo_timeout_ms: 1000, node_heartbeat_timeout_ms: 1000}
   base:
     wheel_radius: 0.1
     track_width: 0.5
     max_speed: 0.8
     max_yaw_rate: 1.5
     gear_ratio: 20
-    left: {node: 1}
-    right: {node: 2}
+    left: {node: 1, heartbeat_timeout_ms: 1000, command_timeout_ms: 1000}
+    right: {node: 2, heartbeat_timeout_ms: 1000, command_timeout_ms: 1000}
   arm:
     nodes: [11, 12, 13, 14, 15, 16]
     gear_ratio: 100

@@ -1,0 +1,21 @@
+# dvlc-world and one dvlcd per robot as separate processes (DDS on loopback,
+# then across network namespaces): the mission, a robot killed and restarted,
+# team bandwidth. Each test uses DDS domains of its own (40..49).
+dvlc_test(NAME test_multiprocess_mission
+  SOURCES test_multiprocess_mission.cpp
+          ${PROJECT_SOURCE_DIR}/tools/dvlc/launch_plan.cpp
+          ${PROJECT_SOURCE_DIR}/tools/dvlc/process_group.cpp
+          ${PROJECT_SOURCE_DIR}/tools/dvlc/operator_link.cpp
+  DEPS dvlc_runner dvlc_onboard_daemon dvlc_onboard_team dvlc_drivers_can fmt::fmt
+  LABELS multiprocess TIMEOUT 300)
+target_compile_definitions(test_multiprocess_mission PRIVATE DVLC_BIN_DIR="$<TARGET_FILE_DIR:dvlc>")
+add_dependencies(test_multiprocess_mission dvlc dvlcd dvlc-world)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/multiprocess_labels.cmake
+     "set_tests_properties(MultiprocessMission.HomeAsFourProcessesOnLoopback\n"
+     "  MultiprocessMission.KilledDroneIsNoticedWithin3sAndRejoinsAfterRestart\n"
+     "  MultiprocessMission.HomeAcrossNetworkNamespaces\n"
+     "  PROPERTIES LABELS \"integration;multiprocess\")\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/multiprocess_labels.cmake)
+
+# The simulator link's codecs and remote actuators (pure, no DDS).
+dvlc_test(NAME test_sim_wire SOURCES test_sim_wire.cpp DEPS dvlc_sim_server LABELS unit)
