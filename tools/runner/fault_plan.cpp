@@ -172,9 +172,11 @@ std::string expected_behaviour(const FaultPlan& f) {
       return "no false detections by the robot with the black camera; its teammates find the targets";
     case FaultKind::DoorRetry: return "the first pull fails; the manipulator checks the door, pulls again, opens it";
     case FaultKind::CanBusOff:
-      return "the manipulator stops, reports it, the team re-plans without it (doors it was to open stay closed)";
+      return "the drives quick-stop on the lost master heartbeat, the master reports Fault; the manipulator should "
+             "report it and the team re-plan without it (doors it was to open stay closed)";
     case FaultKind::DriveFault:
-      return "the faulted drive stops the manipulator's motion, reported; no motion continues on the other drives";
+      return "the left wheel drive faults at its first motion after T (EMCY, CiA 402 Fault); the manipulator should "
+             "stop, report it, and nothing keep moving";
   }
   return "";
 }

@@ -115,6 +115,10 @@ hal::RobotHal FaultSession::wrap_hal(int robot, hal::RobotHal hal, const hal::Cl
 
 void FaultSession::step(double t, const TeamControl& control) {
   const auto k = plan_.kind;
+  if ((k == FaultKind::CanBusOff || k == FaultKind::DriveFault) && struck_s_ < 0 && t >= plan_.strike_s()) {
+    struck_s_ = t;
+    can_injected_ = control.can_fault && control.can_fault(k == FaultKind::DriveFault);
+  }
   if (k != FaultKind::Kill && k != FaultKind::Restart) return;
   if (struck_s_ < 0 && t >= plan_.strike_s()) {
     struck_s_ = t;
@@ -275,8 +279,18 @@ json FaultSession::report(const json& timeline, const sim::Scenario& sc, const s
     injected["doors_opened"] = opened;
     checks["retried_and_opened"] = failed > 0 && opened > 0;
   }
-  if (k == FaultKind::CanBusOff || k == FaultKind::DriveFault)
-    f["not_injected"] = "needs the manipulator on CAN in the runner (CanActuators + SimCanDrives), not there yet";
+  if (k == FaultKind::CanBusOff || k == FaultKind::DriveFault) {
+    injected["at_s"] = struck_s_ < 0 ? json() : json(r1(struck_s_));
+    injected["on_can"] = can_injected_;
+    if (!can_injected_) f["not_injected"] = "no robot on CAN (--direct-actuators?)";
+    // The agent's own account: any event of the manipulator naming a fault after the strike.
+    bool reported = false;
+    for (const auto& e : timeline)
+      if (e["t"].get<double>() >= struck_s_ && e["detail"].get<std::string>().find("actuator") != std::string::npos)
+        reported = true;
+    checks["manipulator_reported_fault"] = reported;
+    if (!reported) f["detected_by"] = "not detected by the agent: it does not read the actuators' fault state";
+  }
   f["injected"] = injected;
   f["checks"] = checks;
   f["lost"] = lost_work(timeline, agents, dead_);

@@ -45,6 +45,9 @@ class FaultSession {
   struct TeamControl {
     std::function<void(int robot)> kill;     // halt the agent, silence its link
     std::function<void(int robot)> restart;  // a fresh agent, link back up
+    // The manipulator's CAN: bus-off (false) or a drive faulting mid-motion
+    // (true); false when no robot is on CAN.
+    std::function<bool(bool drive)> can_fault;
   };
   void step(double t_s, const TeamControl& control);
   bool down(int robot) const { return down_.count(robot) > 0; }
@@ -60,6 +63,7 @@ class FaultSession {
   uint64_t seed_;
   std::set<int> down_, dead_;
   double struck_s_ = -1, revived_s_ = -1;
+  bool can_injected_ = false;
   std::map<int, VlmFaultReasoner*> vlm_;          // owned by the robots' reasoner stacks
   std::vector<std::unique_ptr<DropoutLidar>> lidars_;
   std::vector<std::unique_ptr<BlackCamera>> cameras_;

@@ -176,6 +176,14 @@ Report run_mission(const RunOptions& opt) {
         bus.set_down(id, false);
         for (auto& m : team)
           if (m.robot->config().id == id) m.agent = m.make_agent();
+      },
+      [&](bool drive) {
+        for (auto* c : cans) {
+          if (drive) c->inject_drive_fault_when_moving(CanDrive::LeftWheel);
+          else c->set_bus_off(true);
+          return true;
+        }
+        return false;
       }};
   while (world.time_s() < budget && !all_done()) {
     if (faults) faults->step(world.time_s(), fault_control);
