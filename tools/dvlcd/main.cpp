@@ -1,8 +1,7 @@
 // dvlcd: the robot daemon.
 //   dvlcd --check-config ROBOT.yaml   validate, print a summary or every error (file:line: field: message)
 //   dvlcd --config ROBOT.yaml         run: lifecycle, systemd notify/watchdog, state, signals
-// The wiring of the agent, the team link and the HAL goes into the hooks
-// below (skeleton for now: the lifecycle and the state round trip only).
+// The wiring (HAL, reasoner, team link, agent) is tools/dvlcd/robot_daemon.
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <spdlog/spdlog.h>
@@ -10,6 +9,7 @@
 #include "drivers/can/steady_clock.hpp"
 #include "onboard/daemon/daemon_shell.hpp"
 #include "onboard/daemon/robot_config.hpp"
+#include "tools/dvlcd/robot_daemon.hpp"
 
 using namespace dvlc;
 
@@ -39,34 +39,15 @@ int run(const std::string& file, double run_for_s) {
   }
   const onboard::RobotConfig& cfg = r.config;
   spdlog::info("{}: {}", cfg.name, onboard::summary(cfg, r.team));
-  const onboard::AgentConfig agent = onboard::to_agent_config(cfg, r.team);
-  (void)agent;  // handed to the agent once it is wired
 
-  drivers::SteadyClock clock;
+  drivers::SteadyClock clock;  // the shell's loop and watchdog (the agent runs on the HAL's clock)
+  tools::RobotDaemon daemon(cfg, r.team);
   onboard::DaemonShellOptions opt;
   opt.name = cfg.name;
   opt.state_dir = cfg.state_dir;
   opt.run_for = hal::from_seconds(run_for_s);
-
-  // Skeleton state: the history is carried over restarts with a start count.
-  nlohmann::json history = nlohmann::json::object({{"robot", cfg.id}, {"starts", 0}, {"entries", nlohmann::json::array()}});
-  std::vector<uint8_t> map;
-
-  onboard::DaemonHooks hooks;
-  hooks.configure = [] { return drivers::SetupStatus::success(); };  // TODO(wiring): HAL, buses, sensors, team link
-  hooks.activate = [] { return drivers::SetupStatus::success(); };   // TODO(wiring): enable the drives
-  hooks.quick_stop = [] {};                                          // TODO(wiring): CanActuators quick stop
-  hooks.restore_state = [&](const std::optional<nlohmann::json>& h, const std::optional<std::vector<uint8_t>>& m) {
-    if (h && h->is_object()) history = *h;
-    if (m) map = *m;
-  };
-  hooks.save_state = [&](onboard::StateStore& store) {
-    history["starts"] = history.value("starts", 0) + 1;
-    if (auto st = store.save_history(history); !st) spdlog::error("{}", st.message);
-    if (auto st = store.save_map(map); !st) spdlog::error("{}", st.message);
-  };
-  hooks.status = [] { return std::string("active"); };
-  onboard::DaemonShell shell(opt, hooks, clock);
+  opt.control_period = daemon.control_period();
+  onboard::DaemonShell shell(opt, daemon.hooks(), clock);
   return shell.run();
 }
 

@@ -1,0 +1,78 @@
+#pragma once
+// The wiring of dvlcd: the HAL its YAML asks for (hal: sim = the simulator
+// link's adapters and, for CAN actuators, CanActuators on the UDP bus of the
+// world's simulated drives; hal: hardware = CanActuators, Vlp16Lidar,
+// VideoCaptureCamera, UdpPoseSource), the reasoner (tools/runner's factory),
+// the DDS team link and the same onboard::Agent as the in-process runner.
+// DaemonShell calls the hooks (configure, activate, step, quick_stop,
+// tell_team, save_state) from its loop.
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "drivers/arm/can_actuators.hpp"
+#include "drivers/can/steady_clock.hpp"
+#include "onboard/agent/agent.hpp"
+#include "onboard/daemon/daemon_shell.hpp"
+#include "onboard/daemon/robot_config.hpp"
+#include "onboard/team/dds_team_link.hpp"
+#include "sim_hal/server/remote_robot.hpp"
+#include "tools/dvlcd/operator_team_link.hpp"
+
+namespace dvlc::tools {
+
+class RobotDaemon {
+ public:
+  RobotDaemon(onboard::RobotConfig cfg, onboard::TeamConfig team);
+  ~RobotDaemon();
+
+  // The hooks of DaemonShell, bound to this daemon.
+  onboard::DaemonHooks hooks();
+  // The shell's loop period: short against the world (the step waits for ticks).
+  hal::Duration control_period() const;
+
+ private:
+  drivers::SetupStatus configure();
+  drivers::SetupStatus configure_sim();
+  drivers::SetupStatus configure_hardware();
+  drivers::SetupStatus activate();
+  void step(hal::Time now);
+  void cycle();  // one agent cycle on the HAL clock
+  void quick_stop();
+  void tell_team(const std::string& reason);
+  void save_state(onboard::StateStore& store);
+  void on_event(const onboard::AgentEvent& e);
+  void poll_teammates();
+  nlohmann::json status_json(bool final) const;
+  std::string status_line() const;
+
+  onboard::RobotConfig cfg_;
+  onboard::TeamConfig team_;
+  bool drone_ = true;
+  drivers::SteadyClock steady_;
+  const hal::Clock* clock_ = &steady_;
+  hal::RobotHal hal_;
+  std::unique_ptr<sim::RemoteRobot> remote_;
+  std::unique_ptr<drivers::CanActuators> can_;
+  std::vector<std::unique_ptr<hal::Camera>> cameras_;
+  std::unique_ptr<hal::Lidar> lidar_;
+  std::unique_ptr<hal::PoseSource> pose_;
+  std::unique_ptr<onboard::Reasoner> reasoner_;
+  std::unique_ptr<onboard::DdsTeamLink> dds_;
+  std::unique_ptr<OperatorTeamLink> link_;
+  std::unique_ptr<onboard::Agent> agent_;
+  std::string reasoner_name_;
+  std::optional<std::string> pending_mission_;
+  hal::Time next_cycle_{0}, next_status_{0}, next_hello_{0};
+  bool stopped_ = false, final_sent_ = false;
+  nlohmann::json restored_ = nlohmann::json::object();
+  std::string hello_;
+  std::chrono::steady_clock::time_point started_wall_{}, last_tick_wall_{}, next_hello_wall_{};
+  bool silence_logged_ = false, timeout_logged_ = false;
+};
+
+}  // namespace dvlc::tools
