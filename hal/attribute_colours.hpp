@@ -26,7 +26,9 @@ inline constexpr AttributeColour kAttributeColours[] = {
     {"cyan", {0, 70, 80}},  {"blue", {10, 10, 88}},  {"purple", {56, 0, 88}}, {"pink", {88, 0, 54}},
 };
 
+// The colour a colour text names: its last word ("dark red" -> red).
 inline const AttributeColour* find_attribute_colour(std::string_view name) {
+  if (const auto space = name.find_last_of(' '); space != std::string_view::npos) name = name.substr(space + 1);
   if (name == "magenta") name = "pink";
   if (name == "violet") name = "purple";
   for (const auto& c : kAttributeColours)
