@@ -84,7 +84,8 @@ json fault_table(const std::vector<std::string>& faults, const std::vector<std::
         detect_max = std::max(detect_max, f["detect_s"].get<double>());
         ++n_detect;
       }
-      for (const auto& [name, v] : f.value("checks", json::object()).items()) {
+      const json fchecks = f.value("checks", json::object());  // items() of a temporary would dangle
+      for (const auto& [name, v] : fchecks.items()) {
         auto& c = checks[name];
         c.first += v.get<bool>();
         ++c.second;
