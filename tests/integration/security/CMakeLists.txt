@@ -1,0 +1,19 @@
+# Issue 9, security: forged team messages against real agents (in-process and
+# over Cyclone DDS) and adversarial model replies.
+add_library(dvlc_security_world STATIC security_world.cpp)
+target_include_directories(dvlc_security_world PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dvlc_security_world PUBLIC dvlc_sim_hal dvlc_onboard_agent dvlc_onboard_daemon dvlc_onboard_team)
+target_compile_definitions(dvlc_security_world PRIVATE DVLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+dvlc_test(NAME test_forged_messages SOURCES test_forged_messages.cpp DEPS dvlc_security_world
+          LABELS integration TIMEOUT 300)
+
+dvlc_test(NAME test_adversarial_replies SOURCES test_adversarial_replies.cpp adversarial_reasoner.cpp
+          DEPS dvlc_security_world LABELS integration TIMEOUT 600)
+
+dvlc_test(NAME test_dds_forged_publisher SOURCES test_dds_forged_publisher.cpp DEPS dvlc_onboard_team
+          LABELS integration TIMEOUT 90)
+target_compile_definitions(test_dds_forged_publisher PRIVATE DVLC_CYCLONEDDS_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds.xml")
+
+dvlc_test(NAME test_fleet_key_config SOURCES test_fleet_key_config.cpp DEPS dvlc_onboard_daemon LABELS unit)
+target_compile_definitions(test_fleet_key_config PRIVATE DVLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
