@@ -13,7 +13,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   auto* c = app.add_subcommand("bench", "trials scenarios x seeds x policies in worker processes, and the paper's table");
   c->add_option("--scenarios", a->scenarios, "names, files or gen:KIND:A-B, separated by , or |")->capture_default_str();
   c->add_option("--seeds", a->seeds, "trial seeds, e.g. 1-10")->capture_default_str();
-  c->add_option("--policies", a->policies, "greedy,dvlc")->capture_default_str();
+  c->add_option("--policies", a->policies, "greedy,dvlc,dvlc-nocap,dvlc-textonly")->capture_default_str();
+  c->add_flag("--ablations", a->ablations, "add the ablation rows dvlc-nocap and dvlc-textonly");
   c->add_option("--out", a->out_dir, "output folder")->required();
   c->add_option("--jobs", a->jobs, "worker processes (default: number of cores)");
   c->add_option("--budget", *budget, "sim-time budget per trial (s); default: each scenario's");

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   dvlc::tools::add_launch_command(app, exit_code);
   dvlc::tools::add_mission_command(app, exit_code);
   dvlc::tools::add_status_command(app, exit_code);
+  dvlc::tools::add_faults_command(app, exit_code);
   CLI11_PARSE(app, argc, argv);
   return exit_code;
 }

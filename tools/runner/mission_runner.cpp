@@ -263,6 +263,9 @@ Report run_mission(const RunOptions& opt) {
   r["can"] = json::object();  // CAN bus stats of every manipulator, by robot id
   for (auto& m : team)
     if (m.can) r["can"][std::to_string(m.robot->config().id)] = m.can->stats();
+  if (opt.lidar == "vlp16") r["lidar_vlp16"] = json::object();  // the VLP-16 path's counters, by robot id
+  for (auto& m : team)
+    if (m.vlp16) r["lidar_vlp16"][std::to_string(m.robot->config().id)] = m.vlp16->report();
   if (faults) {
     std::map<int, const onboard::Agent*> agents;
     for (auto& m : team) agents[m.robot->config().id] = m.agent.get();
