@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <vector>
 
 #include "onboard/agent/agent.hpp"
 #include "onboard/agent/assist_job.hpp"
@@ -33,13 +34,18 @@ constexpr double kHandleOffset = 0.06;  // a handle stands this far off the leaf
 
 // The normal of the wall a door sits in, pointing to `toward`: the principal
 // direction of the occupied cells around the door is the wall's; without
-// enough of them, the direction to `toward` stands in.
-hal::Vec2 door_normal(const GridMap& map, hal::Vec2 door, hal::Vec2 toward) {
+// enough of them, the direction to `toward` stands in. With `on_plane`, the
+// door's position is moved onto the wall's line (the median offset of those
+// cells along the normal) when they form a thin line: a door position from a
+// teammate's image or a far LiDAR view may sit a hand's width off the wall,
+// which is more than the grasp tolerance of an arm aimed at its handle.
+hal::Vec2 door_normal(const GridMap& map, hal::Vec2 door, hal::Vec2 toward, hal::Vec2* on_plane = nullptr) {
   const double r = 0.9;
   const auto c0 = map.to_cell(door.x, door.y);
   const int n = static_cast<int>(std::ceil(r / map.resolution()));
   double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
   int count = 0;
+  std::vector<hal::Vec2> cells;
   for (int dy = -n; dy <= n; ++dy)
     for (int dx = -n; dx <= n; ++dx) {
       const CellIndex c{c0.x + dx, c0.y + dy};
@@ -48,7 +54,9 @@ hal::Vec2 door_normal(const GridMap& map, hal::Vec2 door, hal::Vec2 toward) {
       if (std::hypot(w.x - door.x, w.y - door.y) > r) continue;
       sx += w.x, sy += w.y, sxx += w.x * w.x, syy += w.y * w.y, sxy += w.x * w.y;
       ++count;
+      cells.push_back({w.x, w.y});
     }
+  if (on_plane) *on_plane = door;
   hal::Vec2 fallback = unit({toward.x - door.x, toward.y - door.y});
   if (count < 6) return fallback;
   const double mx = sx / count, my = sy / count;
@@ -56,6 +64,19 @@ hal::Vec2 door_normal(const GridMap& map, hal::Vec2 door, hal::Vec2 toward) {
   const double angle = 0.5 * std::atan2(2 * cxy, cxx - cyy);  // wall direction
   hal::Vec2 nrm{-std::sin(angle), std::cos(angle)};
   if (nrm.x * fallback.x + nrm.y * fallback.y < 0) nrm = {-nrm.x, -nrm.y};
+  if (on_plane) {
+    // Thickness of the cell cloud across the wall: its smaller eigenvalue.
+    const double minor = 0.5 * (cxx + cyy) - std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
+    std::vector<double> off;
+    off.reserve(cells.size());
+    for (const auto& w : cells) off.push_back((w.x - door.x) * nrm.x + (w.y - door.y) * nrm.y);
+    std::nth_element(off.begin(), off.begin() + off.size() / 2, off.end());
+    const double d = off[off.size() / 2];
+    const double max_thickness = std::max(0.1, 1.5 * map.resolution());
+    // Within a cell the offset is the map's quantisation, not information.
+    if (std::sqrt(std::max(0.0, minor)) < max_thickness && std::fabs(d) > map.resolution() && std::fabs(d) < 0.5)
+      *on_plane = {door.x + d * nrm.x, door.y + d * nrm.y};
+  }
   return nrm;
 }
 
@@ -119,7 +140,7 @@ void Agent::start_job(const DoorRecord& door, uint32_t request_id, int requester
   job_->request_id = request_id;
   job_->requester = requester;
   job_->door = door.position;
-  job_->normal = door_normal(mapper_->grid(), door.position, door.approach);
+  job_->normal = door_normal(mapper_->grid(), door.position, door.approach, &job_->door);
   job_->approach = {door.position.x + 0.75 * job_->normal.x, door.position.y + 0.75 * job_->normal.y};
   job_->started_s = job_->stage_started_s = now_s();
   set_mode(requester == cfg_.self.id ? Mode::Execute : Mode::Assist);
@@ -163,7 +184,7 @@ void Agent::on_handle_grounding(const Pending& p, const Json& reply) {
   auto r = parse_grounding(reply, img.width, img.height);
   // The handle lies on the door's plane: intersect the box centre's bearing
   // with it (LiDAR rarely reaches a handle at arm's length from the base).
-  job_->normal = door_normal(mapper_->grid(), job_->door, {p.snap->pose.x, p.snap->pose.y});
+  job_->normal = door_normal(mapper_->grid(), job_->door, {p.snap->pose.x, p.snap->pose.y}, &job_->door);
   const hal::Vec2 n = job_->normal;
   HandlePoint h{job_->door.x + kHandleOffset * n.x, job_->door.y + kHandleOffset * n.y, kDefaultHandleHeight};
   if (r.ok()) {
