@@ -249,7 +249,12 @@ void Agent::assist_tick() {
   if (job_->kind == AssistJob::Kind::Pick) return pick_tick();
   using S = AssistJob::Stage;
   const double t = now_s();
-  if (t - job_->started_s > cfg_.assist_timeout_s || t - job_->stage_started_s > kStageTimeoutS) {
+  // The drive to the door is bounded by the motion controller (no progress
+  // for its stuck window: failed, then a few other approach points) and by
+  // the job's timeout, not by the stage timeout: a route across the building
+  // on a real base (ramps, re-enable after a stop) takes longer than it.
+  const bool stage_late = job_->stage != S::Navigate && t - job_->stage_started_s > kStageTimeoutS;
+  if (t - job_->started_s > cfg_.assist_timeout_s || stage_late) {
     trace(cfg_.self.id, t, "job timeout in stage %d", static_cast<int>(job_->stage));
     finish_job(false);
     return;
