@@ -17,6 +17,10 @@
 namespace dvlc::onboard {
 
 namespace {
+constexpr double kEnteredMarginM = 0.8;  // labelling a room from where the robot stands
+}  // namespace
+
+namespace {
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 std::set<int> team_ids(const std::vector<RobotDescription>& team) {
@@ -299,7 +303,9 @@ void Agent::on_place_selection(const Json& reply) {
   const std::string type = room_types_[room];
   if (type.empty() || type == "Unknown") return;
   const auto here = mapper_->grid().to_cell(pose_.x, pose_.y);
-  if (classified_rooms_.label_at(mapper_->grid(), here) == room) {
+  // Labelled only from well inside the region (a region can reach past an
+  // open doorway); otherwise the robot goes in first.
+  if (classified_rooms_.well_inside(mapper_->grid(), here, room, kEnteredMarginM)) {
     set_mode(Mode::Execute);
     record_discovery(type, true, {pose_.x, pose_.y});
     set_mode(job_ ? Mode::Assist : Mode::Explore);

@@ -188,4 +188,16 @@ void attach_descriptions(const GridMap& map, RoomSegmentation& seg, const std::v
   }
 }
 
+bool RoomSegmentation::well_inside(const GridMap& g, CellIndex c, int room, double margin_m) const {
+  if (label_at(g, c) != room || room < 0) return false;
+  const int r = std::max(0, static_cast<int>(std::ceil(margin_m / g.spec().resolution)));
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      if (dx * dx + dy * dy > r * r) continue;
+      const CellIndex n{c.x + dx, c.y + dy};
+      if (g.at(n) == Cell::Free && label_at(g, n) != room) return false;
+    }
+  return true;
+}
+
 }  // namespace dvlc::onboard

@@ -29,6 +29,10 @@ struct RoomSegmentation {
   std::vector<RoomRegion> rooms;
   std::vector<int> labels;  // per grid cell: room id, or -1
   int label_at(const GridMap& g, CellIndex c) const { return g.in_bounds(c) ? labels[g.index(c)] : -1; }
+  // True when cell c is in room `room` and no free cell of another label lies
+  // within margin_m of it: a robot there has entered the room, it is not
+  // standing in a doorway that the region happens to reach past.
+  bool well_inside(const GridMap& g, CellIndex c, int room, double margin_m) const;
 };
 
 RoomSegmentation segment_rooms(const GridMap& map, const RoomSegConfig& cfg);

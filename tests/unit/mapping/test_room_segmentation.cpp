@@ -33,6 +33,28 @@ TEST(RoomSegmentation, TwoRoomsJoinedByADoorAreTwoRegions) {
   EXPECT_LE(l.max_x, g.to_cell(5.1, 0).x);  // does not spill through the door
 }
 
+TEST(RoomSegmentation, WellInsideOnlyAwayFromTheDoorway) {
+  GridMap g = make_grid(12, 8);
+  closed_room(g, 1, 1, 5, 5);
+  closed_room(g, 5, 1, 10, 5);
+  door_v(g, 5, 2.5, 3.5);
+  const RoomSegmentation seg = segment_rooms(g, RoomSegConfig{});
+  ASSERT_EQ(seg.rooms.size(), 2u);
+  const int left = seg.label_at(g, g.to_cell(3, 3)), right = seg.label_at(g, g.to_cell(7.5, 3));
+  EXPECT_TRUE(seg.well_inside(g, g.to_cell(3, 3), left, 0.8));
+  EXPECT_FALSE(seg.well_inside(g, g.to_cell(3, 3), right, 0.8));  // another room's cell
+  // In the doorway the other room's free cells are within reach: not entered.
+  const CellIndex door = g.to_cell(5.0, 3.0);
+  const int at_door = seg.label_at(g, door);
+  if (at_door >= 0) EXPECT_FALSE(seg.well_inside(g, door, at_door, 0.8));
+  const CellIndex near_door = g.to_cell(5.35, 3.0);
+  EXPECT_FALSE(seg.well_inside(g, near_door, right, 0.8));
+  // Beside the wall (not the door) the other side's cells are behind a wall,
+  // but within the margin: the test is deliberately conservative.
+  EXPECT_TRUE(seg.well_inside(g, g.to_cell(7.5, 3.0), right, 0.8));
+  EXPECT_FALSE(seg.well_inside(g, g.to_cell(0.5, 0.5), -1, 0.8));  // unknown
+}
+
 TEST(RoomSegmentation, AWideOpeningJoinsRooms) {
   GridMap g = make_grid(12, 8);
   closed_room(g, 1, 1, 5, 5);
