@@ -140,7 +140,7 @@ TEST(Vlp16Mission, HomeSucceedsOverTheVlp16Path) {
   // The manipulator's Base/Arm straight on the body: over CAN (the default
   // since cfbb60f) seed 1 over the VLP-16 path now opens the garage door (the
   // door is put on the mapped wall line), but a drone then reports "Garage"
-  // from the corridor, outside the room (missed_target at ~149 s): left open.
+  // from the corridor, outside the room (missed_target): left open.
   o.direct_actuators = true;
   o.budget_s = 400.0;  // success at ~111 s of sim time; bounds a failing run
   const Report r = run_mission(o);
