@@ -25,7 +25,7 @@ namespace {
 const std::vector<std::string> kTopKeys{"id",          "name",     "hal", "team",    "sim",    "state_dir",
                                         "prompts_dir", "reasoner", "can", "sensors", "limits", "agent"};
 const std::vector<std::string> kTeamKeys{"file", "dds_domain", "cyclonedds_config", "fleet_key_file"};
-const std::vector<std::string> kSimKeys{"dds_domain", "world_timeout_s"};
+const std::vector<std::string> kSimKeys{"dds_domain", "world_timeout_s", "actuators"};
 const std::vector<std::string> kReasonerKeys{"backend",          "base_url",    "model",      "api_key_file",
                                              "connect_timeout_ms", "total_timeout_ms", "max_retries",
                                              "max_concurrency",  "bbox_format", "structured_output",
@@ -80,7 +80,7 @@ struct Parser {
     if (const YAML::Node n = root["reasoner"]) reasoner(n);
     if (const YAML::Node n = root["can"]) {
       parse_can_section(r, n, hardware(), member ? member->description.robot_type : "", c().can);
-    } else if (member && member->description.robot_type == "mobile_manipulator") {
+    } else if (member && member->description.robot_type == "mobile_manipulator" && !c().sim.actuators_over_link) {
       r.error(root, "can", "missing: a mobile manipulator drives its base and arm over CAN (can.bus, can.base, can.arm)");
     }
     sensors(root["sensors"]);
@@ -144,6 +144,11 @@ struct Parser {
     r.check_keys(s, "sim", kSimKeys);
     r.get_int(s, "dds_domain", "sim", c().sim.dds_domain, kDomain);
     r.get_double(s, "world_timeout_s", "sim", c().sim.world_timeout_s, Range::open_closed(0, 3600), "s");
+    if (const YAML::Node a = s["actuators"]) {
+      const std::string v = a.IsScalar() ? a.as<std::string>() : "";
+      if (v == "link") c().sim.actuators_over_link = true;
+      else if (v != "can") r.error(a, "sim.actuators", "'" + v + "' is not valid: can (the simulated drives over the CAN bus, default) or link (the simulator link)");
+    }
   }
 
   void dirs(const YAML::Node& root) {

@@ -10,7 +10,7 @@
 //   name: drone0               # for logs and the state folder (default robot<ID>)
 //   hal: sim | hardware        # (required)
 //   team: {file, dds_domain, cyclonedds_config, fleet_key_file}
-//   sim: {dds_domain, world_timeout_s}            # hal: sim only
+//   sim: {dds_domain, world_timeout_s, actuators: can|link}   # hal: sim only
 //   state_dir: ${STATE_DIRECTORY:-/var/lib/dvlc}/drone0
 //   prompts_dir: ../../prompts
 //   reasoner: {backend: builtin|http|replay, base_url, model, api_key_file,
@@ -52,6 +52,7 @@ struct TeamLinkSettings {
 struct SimSettings {
   int dds_domain = 1;             // the world's sensor/clock domain (not the team's)
   double world_timeout_s = 30.0;  // configure fails when the world is not seen by then
+  bool actuators_over_link = false;  // sim.actuators: link (a manipulator's base and arm without CAN)
 };
 
 struct ReasonerSettings {

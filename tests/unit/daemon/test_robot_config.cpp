@@ -154,6 +154,19 @@ TEST(RobotConfig, BusUrisThatCannotBeParsed) {
   EXPECT_EQ(line_of(e), 8);
 }
 
+TEST(RobotConfig, SimManipulatorMayUseTheSimulatorLinkInsteadOfCan) {
+  auto with_sim = [](const std::string& sim) {
+    std::string y = sim_drone("", 2);
+    y.replace(y.find("sim: {dds_domain: 1}"), 20, sim);
+    return y;
+  };
+  EXPECT_TRUE(parse(with_sim("sim: {dds_domain: 1, actuators: link}")).ok());
+  auto r = parse(with_sim("sim: {dds_domain: 1, actuators: can}"));
+  find_error(r, "can: missing: a mobile manipulator");
+  r = parse(with_sim("sim: {dds_domain: 1, actuators: wheels}"));
+  EXPECT_NE(find_error(r, "sim.actuators").find("can (the simulated drives"), std::string::npos);
+}
+
 TEST(RobotConfig, CanValuesOutOfRange) {
   auto r = parse(sim_drone(kManipulatorCan + "  master: {node_id: 200}\n", 2));
   EXPECT_NE(find_error(r, "can.master.node_id").find("must be in [1, 127]"), std::string::npos);
