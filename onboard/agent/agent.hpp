@@ -135,6 +135,7 @@ class Agent {
   void rooms_tick();
   void on_room_classification(const Json& reply);
   void on_place_selection(const Json& reply);
+  hal::Vec2 entry_point(const RoomRegion& region, CellIndex here) const;
   void termination_tick();
   void on_termination(const Json& reply);
   DoorRecord* find_door(hal::Vec2 p);

@@ -18,7 +18,6 @@ namespace dvlc::onboard {
 namespace {
 constexpr double kBlacklistS = 90.0;
 constexpr double kCoverageRadius = 4.0;
-constexpr double kArrivedMarginM = 0.5;  // arrived in a room: this far from any other region
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 }  // namespace
 
@@ -116,7 +115,8 @@ void Agent::explore_tick() {
     } else if (goal_->semantic && goal_->label.rfind("room ", 0) == 0 && goal_->room_id >= 0) {
       // Arrived in the task-relevant room: entered, and labelled as chosen.
       const auto here = mapper_->grid().to_cell(pose_.x, pose_.y);
-      if (classified_rooms_.well_inside(mapper_->grid(), here, goal_->room_id, kArrivedMarginM))
+      // (The goal is a point well inside the region, so arriving is entering.)
+      if (classified_rooms_.label_at(mapper_->grid(), here) == goal_->room_id)
         record_discovery(goal_->label.substr(5), true, {pose_.x, pose_.y});
     }
     goal_.reset();

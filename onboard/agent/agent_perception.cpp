@@ -314,17 +314,41 @@ void Agent::on_place_selection(const Json& reply) {
   // The relevant room is known but not entered: go into it (execute).
   if (job_ || history_.already_found(type, region->centroid, 4.0)) return;
   Candidate c;
-  c.position = c.raw = region->centroid;
+  c.position = c.raw = entry_point(*region, here);
   c.semantic = true;
   c.label = "room " + type;
   c.room_id = room;
-  if (motion_.go_to(mapper_->grid(), pose_, c.position, 0.8)) {
+  bool moving = motion_.go_to(mapper_->grid(), pose_, c.position, 0.8);
+  if (!moving) {
+    c.position = c.raw = region->centroid;
+    moving = motion_.go_to(mapper_->grid(), pose_, c.position, 0.8);
+  }
+  if (moving) {
     goal_ = c;
     goal_started_s_ = now_s();
     link_.publish(GoalMsg{true, c.position});
     set_mode(Mode::Execute);
     count_step("execute");
   }
+}
+
+// The free cell of a region, well inside it, nearest to the robot: where the
+// robot goes to enter the room (the centroid can lie in clutter or unknown).
+hal::Vec2 Agent::entry_point(const RoomRegion& region, CellIndex here) const {
+  const GridMap& g = mapper_->grid();
+  long best = -1;
+  CellIndex pick{-1, -1};
+  for (int y = region.min_y; y <= region.max_y; ++y)
+    for (int x = region.min_x; x <= region.max_x; ++x) {
+      const long d = static_cast<long>(x - here.x) * (x - here.x) + static_cast<long>(y - here.y) * (y - here.y);
+      if (best >= 0 && d >= best) continue;
+      const CellIndex c{x, y};
+      if (g.at(c) != Cell::Free || !classified_rooms_.well_inside(g, c, region.id, kEnteredMarginM)) continue;
+      best = d;
+      pick = c;
+    }
+  if (best < 0) return region.centroid;
+  return g.to_world(pick);
 }
 
 void Agent::termination_tick() {
