@@ -29,10 +29,11 @@ demo: build
 test: build
 	cd $(BUILD) && ctest -LE 'bench|e2e' --output-on-failure -j$(JOBS) $(CTEST_ARGS)
 
-# The end-to-end HTTP missions alone (a live run and its replay each; also
-# part of `make test`).
+# The end-to-end missions alone: the HTTP missions (live run and replay) and
+# the multiprocess launches. Those labelled e2e (the clean HTTP mission, the
+# whole-mission launches) are out of `make test` while they fail.
 e2e: build
-	cd $(BUILD) && ctest -R '^backends_e2e' --output-on-failure
+	cd $(BUILD) && ctest -R '^backends_e2e|^MultiprocessMission' --output-on-failure
 
 bench: build
 	cd $(BUILD) && ctest -L bench --output-on-failure -V
