@@ -18,9 +18,7 @@ namespace dvlc::onboard {
 
 namespace {
 constexpr double kEnteredMarginM = 0.8;  // labelling a room from where the robot stands
-}  // namespace
 
-namespace {
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 std::set<int> team_ids(const std::vector<RobotDescription>& team) {
