@@ -37,7 +37,10 @@ std::vector<Candidate> Agent::current_candidates() {
   for (const auto& [id, m] : team_)
     if (!m.lost) received.insert(received.end(), m.candidates.begin(), m.candidates.end());
   auto all = fuse_candidates(std::move(local), received, cfg_.candidates.tau_dist);
-  // Semantic cues: the far side of every door that has been opened.
+  // Semantic cues: the far side of every door that has been opened. The
+  // LiDAR maps that space through the doorway at once, but nobody has looked
+  // at it: the cue stays until a description was made inside (by anyone).
+  std::vector<hal::Vec2> unseen_behind_doors;
   for (const auto& d : doors_) {
     if (d.state != DoorState::Opened) continue;
     const double dx = d.position.x - d.approach.x, dy = d.position.y - d.approach.y;
@@ -47,6 +50,12 @@ std::vector<Candidate> Agent::current_candidates() {
     c.position = {d.position.x + 1.5 * dx / n, d.position.y + 1.5 * dy / n};
     c.semantic = true;
     c.label = "opened door";
+    const int region = rooms_.label_at(map, map.to_cell(c.position.x, c.position.y));
+    bool seen = false;
+    for (const auto& sc : scenes_)
+      seen = seen || (region >= 0 ? rooms_.label_at(map, map.to_cell(sc.position.x, sc.position.y)) == region
+                                  : dist(sc.position, c.position) < kCoverageRadius);
+    if (!seen) unseen_behind_doors.push_back(c.position);
     all.push_back(c);
   }
   const double t = now_s();
@@ -57,6 +66,8 @@ std::vector<Candidate> Agent::current_candidates() {
     if (map.at_world(c.position.x, c.position.y) == Cell::Occupied) return false;
     for (const auto& b : blacklist_)
       if (dist(b.first, c.position) < 1.0) return false;
+    for (const auto& u : unseen_behind_doors)
+      if (c.semantic && dist(u, c.position) < 1e-9) return true;
     // Stale cues (all around already explored) are not worth a trip.
     return expected_coverage(map, c.position, kCoverageRadius) >= 1.0;
   };

@@ -91,7 +91,7 @@ std::optional<GridPath> Astar::plan(const GridMap& map, hal::Vec2 from, hal::Vec
   const auto start = nearest_traversable(map, inflated_, from_c, kSnapRadius, to_c);
   if (!start) return std::nullopt;
   const auto goal = nearest_traversable(map, inflated_, to_c, kSnapRadius, *start);
-  if (!start || !goal) return std::nullopt;
+  if (!goal) return std::nullopt;
   const bool goal_snapped = !(*goal == map.to_cell(to.x, to.y));
   const bool start_snapped = !(*start == map.to_cell(from.x, from.y));
 
@@ -145,18 +145,40 @@ std::optional<GridPath> Astar::plan(const GridMap& map, hal::Vec2 from, hal::Vec
       }
     }
   }
-  if (!found) return std::nullopt;
+  size_t end = t;
+  if (!found) {
+    // The open list ran dry: the goal (or the cell it snapped to) lies
+    // outside the start's component, e.g. just behind a thin wall or in a
+    // pocket inside furniture. The closed set is that component, with
+    // optimal costs (consistent heuristic); the nearest of its cells within
+    // the snap radius of the requested goal stands in for it.
+    const int r = static_cast<int>(std::ceil(kSnapRadius / res));
+    double best_d2 = 1e18;
+    bool any = false;
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        const CellIndex c{to_c.x + dx, to_c.y + dy};
+        if (!map.in_bounds(c) || !closed[map.index(c)]) continue;
+        const double d2 = double(dx) * dx + double(dy) * dy;
+        if (d2 * res * res > kSnapRadius * kSnapRadius + 1e-9 || d2 >= best_d2) continue;
+        best_d2 = d2;
+        end = map.index(c);
+        any = true;
+      }
+    if (!any) return std::nullopt;
+  }
+  const bool end_snapped = goal_snapped || end != t;
 
   GridPath out;
-  out.cost = g[t];
+  out.cost = g[end];
   std::vector<size_t> cells;
-  for (int64_t i = static_cast<int64_t>(t); i >= 0; i = parent[i]) cells.push_back(static_cast<size_t>(i));
+  for (int64_t i = static_cast<int64_t>(end); i >= 0; i = parent[i]) cells.push_back(static_cast<size_t>(i));
   std::reverse(cells.begin(), cells.end());
   if (start_snapped) out.points.push_back(from);
   for (size_t i : cells) out.points.push_back(map.to_world({static_cast<int>(i % w), static_cast<int>(i / w)}));
   // The exact endpoints replace the cell centres they fall in.
   if (!start_snapped) out.points.front() = from;
-  if (!goal_snapped) out.points.back() = to;
+  if (!end_snapped) out.points.back() = to;
   if (out.points.size() == 1) out.points.push_back(out.points.front());
   for (size_t i = 1; i < out.points.size(); ++i)
     out.length += std::hypot(out.points[i].x - out.points[i - 1].x, out.points[i].y - out.points[i - 1].y);

@@ -27,7 +27,9 @@ class Astar {
  public:
   explicit Astar(const AstarConfig& cfg) : cfg_(cfg) {}
   // Returns nothing when no path exists. A goal inside an inflated obstacle is
-  // moved to the nearest free cell within 1 m first.
+  // moved to the nearest free cell within 1 m first; a goal the start cannot
+  // reach (behind a thin wall, in a pocket) is replaced by the nearest
+  // reachable cell within 1 m of it, if there is one.
   std::optional<GridPath> plan(const GridMap& map, hal::Vec2 from, hal::Vec2 to);
   size_t last_expansions() const { return expansions_; }
 

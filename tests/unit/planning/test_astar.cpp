@@ -218,6 +218,44 @@ TEST(Astar, GoalSnappingWithinOneMetre) {
   EXPECT_FALSE(a.plan(b, centre(b, 1, 0), centre(b, 20, 30)));
 }
 
+TEST(Astar, UnreachableGoalNearAWallEndsOnTheStartSide) {
+  // A closed room (walls all round), unknown space above its top wall. A
+  // goal on the top wall snaps to the unknown side (nearer), which the start
+  // cannot reach: the path ends at the nearest reachable cell instead, inside.
+  std::vector<std::string> rows(30, std::string(30, '?'));
+  for (int r = 10; r < 30; ++r) rows[r] = std::string(30, '.');
+  for (int x = 0; x < 30; ++x) rows[10][x] = rows[29][x] = '#';
+  for (int r = 10; r < 30; ++r) rows[r][0] = rows[r][29] = '#';
+  const GridMap m = make_map(rows, 0.1);  // row 10 is y = 19
+  AstarConfig c;
+  c.inflation_radius = 0.25;
+  Astar a(c);
+  const hal::Vec2 goal = centre(m, 15, 19);
+  const auto p = a.plan(m, centre(m, 15, 5), goal);
+  ASSERT_TRUE(p);
+  const auto end = p->points.back();
+  EXPECT_LT(end.y, goal.y);                                     // inside the room
+  EXPECT_NEAR(std::hypot(end.x - goal.x, end.y - goal.y), 0.3, 1e-9);  // 2 cells blocked, the third
+  // A pocket: an unknown hole inside a closed box of furniture, the goal in it.
+  std::vector<std::string> room(30, std::string(30, '.'));
+  for (int r = 10; r < 17; ++r)
+    for (int x = 10; x < 17; ++x) room[r][x] = (r == 10 || r == 16 || x == 10 || x == 16) ? '#' : '?';
+  const GridMap f = make_map(room, 0.1);
+  const hal::Vec2 inside = centre(f, 13, 16);
+  const auto q = a.plan(f, centre(f, 2, 2), inside);
+  ASSERT_TRUE(q);
+  const auto qe = q->points.back();
+  const CellIndex qc = f.to_cell(qe.x, qe.y);
+  EXPECT_TRUE(qc.x < 10 || qc.x > 16 || qc.y < 13 || qc.y > 19);  // outside the box
+  EXPECT_LE(std::hypot(qe.x - inside.x, qe.y - inside.y), 1.0 + 1e-9);
+  // Nothing reachable within 1 m: still no path.
+  std::vector<std::string> far(30, std::string(30, '.'));
+  for (int r = 5; r < 25; ++r)
+    for (int x = 5; x < 25; ++x) far[r][x] = (r == 5 || r == 24 || x == 5 || x == 24) ? '#' : '?';
+  const GridMap g = make_map(far, 0.1);
+  EXPECT_FALSE(a.plan(g, centre(g, 1, 1), centre(g, 15, 15)));
+}
+
 TEST(Astar, ShortcutKeepsClearance) {
   std::vector<std::string> rows(30, std::string(40, '.'));
   for (int r = 8; r < 30; ++r) rows[r][20] = '#';  // a wall from y = 0 to 21
