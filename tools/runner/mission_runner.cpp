@@ -22,6 +22,7 @@
 #include "sim_hal/sim_robot.hpp"
 #include "sim_hal/world/mission_scorer.hpp"
 #include "sim_hal/world/scenario_loader.hpp"
+#include "tools/runner/allocator_tuning.hpp"
 #include "tools/runner/can_manipulator.hpp"
 #include "tools/runner/fault_session.hpp"
 #include "tools/runner/gif_writer.hpp"
@@ -73,6 +74,7 @@ onboard::AgentConfig agent_config(const onboard::TeamConfig& team, const onboard
 }  // namespace
 
 Report run_mission(const RunOptions& opt) {
+  tune_allocator_for_missions();
   const auto wall0 = std::chrono::steady_clock::now();
   sim::Scenario sc = load_mission_scenario(opt.scenario);
   const std::string team_file = opt.team_file.empty() ? onboard::default_team_file() : opt.team_file;
