@@ -15,11 +15,23 @@
 #include "onboard/mapping/room_segmentation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
 namespace dvlc::onboard {
+
+namespace {
+// Buffers kept between calls (one set per thread): a segmentation runs at
+// every decision on a map of fixed size.
+struct SegScratch {
+  cv::Mat free_mask, eroded, cc, reach;
+  std::vector<uint8_t> fl;
+  std::vector<int> lab;
+  std::vector<uint32_t> frontier, next;
+};
+}  // namespace
 
 RoomSegmentation segment_rooms(const GridMap& map, const RoomSegConfig& cfg) {
   const int w = map.width(), h = map.height();
@@ -28,82 +40,119 @@ RoomSegmentation segment_rooms(const GridMap& map, const RoomSegConfig& cfg) {
   out.labels.assign(static_cast<size_t>(w) * h, -1);
   if (w <= 0 || h <= 0) return out;
 
+  thread_local SegScratch scratch;
+  SegScratch& sc = scratch;
   const std::vector<Cell>& cells = map.cells();
-  cv::Mat free_mask(h, w, CV_8U);
+  cv::Mat& free_mask = sc.free_mask;
+  free_mask.create(h, w, CV_8U);
   for (int y = 0; y < h; ++y) {
     uint8_t* row = free_mask.ptr<uint8_t>(y);
-    for (int x = 0; x < w; ++x) row[x] = cells[static_cast<size_t>(y) * w + x] == Cell::Free ? 255 : 0;
+    const Cell* c = cells.data() + static_cast<size_t>(y) * w;
+    for (int x = 0; x < w; ++x) row[x] = c[x] == Cell::Free ? 255 : 0;
   }
   const int r = std::max(1, static_cast<int>(std::lround(cfg.door_width / 2.0 / res)));
   const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1));
-  cv::Mat eroded;
+  cv::Mat& eroded = sc.eroded;
   cv::erode(free_mask, eroded, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  cv::Mat cc;
+  cv::Mat& cc = sc.cc;
   const int n_seeds = cv::connectedComponents(eroded, cc, 8, CV_32S) - 1;  // label 0 is background
   if (n_seeds <= 0) return out;
-
-  // Phase 1: the opening. Labels spread from the seeds, breadth first, over
-  // the free cells that some disc centred in a seed covers.
-  cv::Mat reach;
+  cv::Mat& reach = sc.reach;
   cv::dilate(eroded, reach, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
-  std::vector<int>& lab = out.labels;
-  std::vector<uint32_t> frontier, next;
+
+  // The growth works on a copy padded by one cell of non-free border, so a
+  // neighbour is one offset away and needs no bounds check. Bit 0 of `fl`:
+  // free; bit 1: inside the opening (reach).
+  const int W = w + 2;
+  const size_t n_pad = static_cast<size_t>(W) * (h + 2);
+  std::vector<uint8_t>& fl = sc.fl;
+  std::vector<int>& lab = sc.lab;
+  std::vector<uint32_t>& frontier = sc.frontier;
+  std::vector<uint32_t>& next = sc.next;
+  fl.assign(n_pad, 0);
+  lab.assign(n_pad, -1);
+  frontier.clear();
   for (int y = 0; y < h; ++y) {
-    const int* row = cc.ptr<int>(y);
+    const uint8_t* fm = free_mask.ptr<uint8_t>(y);
+    const uint8_t* rm = reach.ptr<uint8_t>(y);
+    const int* cm = cc.ptr<int>(y);
+    const size_t p0 = static_cast<size_t>(y + 1) * W + 1;
     for (int x = 0; x < w; ++x) {
-      if (row[x] > 0) {
-        const size_t i = static_cast<size_t>(y) * w + x;
-        lab[i] = row[x] - 1;
-        frontier.push_back(static_cast<uint32_t>(i));
+      fl[p0 + x] = static_cast<uint8_t>((fm[x] ? 1 : 0) | (rm[x] ? 2 : 0));
+      if (cm[x] > 0) {
+        lab[p0 + x] = cm[x] - 1;
+        frontier.push_back(static_cast<uint32_t>(p0 + x));
       }
     }
   }
-  auto is_free = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < w && y < h && cells[static_cast<size_t>(y) * w + x] == Cell::Free;
+  // Neighbour offsets in the order dy = -1..1, dx = -1..1 (the centre left out).
+  struct Nb {
+    int off, ox, oy;  // offset of the neighbour; of its two orthogonal cells (diagonal only, else 0)
   };
-  struct Box {
-    int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1, y1 = -1;
-  };
-  std::vector<Box> box(static_cast<size_t>(n_seeds));
+  std::array<Nb, 8> nbs{};
+  {
+    int k = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!dx && !dy) continue;
+        nbs[static_cast<size_t>(k++)] = {dy * W + dx, dx && dy ? dx : 0, dx && dy ? dy * W : 0};
+      }
+  }
   // One breadth-first step from `frontier`; `allowed` decides where a label may go.
   auto grow = [&](auto&& allowed) {
     next.clear();
     for (uint32_t i : frontier) {
-      const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          if (!dx && !dy) continue;
-          const int nx = x + dx, ny = y + dy;
-          if (!is_free(nx, ny)) continue;
-          if (dx && dy && !(is_free(x + dx, y) && is_free(x, y + dy))) continue;  // no corner cutting
-          const size_t j = static_cast<size_t>(ny) * w + nx;
-          if (lab[j] >= 0 || !allowed(nx, ny, lab[i])) continue;
-          lab[j] = lab[i];
-          next.push_back(static_cast<uint32_t>(j));
-        }
+      const int li = lab[i];
+      for (const Nb& nb : nbs) {
+        const size_t j = i + nb.off;
+        if (!(fl[j] & 1) || lab[j] >= 0) continue;
+        if (nb.ox && !((fl[i + nb.ox] & 1) && (fl[i + nb.oy] & 1))) continue;  // no corner cutting
+        if (!allowed(j, li)) continue;
+        lab[j] = li;
+        next.push_back(static_cast<uint32_t>(j));
       }
     }
     frontier.swap(next);
   };
-  while (!frontier.empty()) grow([&](int x, int y, int) { return reach.at<uint8_t>(y, x) != 0; });
-  for (size_t i = 0; i < lab.size(); ++i) {
-    if (lab[i] < 0) continue;
-    Box& b = box[static_cast<size_t>(lab[i])];
-    const int x = static_cast<int>(i % w), y = static_cast<int>(i / w);
-    b.x0 = std::min(b.x0, x);
-    b.y0 = std::min(b.y0, y);
-    b.x1 = std::max(b.x1, x);
-    b.y1 = std::max(b.y1, y);
+  // Phase 1: the opening. Labels spread from the seeds, breadth first, over
+  // the free cells that some disc centred in a seed covers.
+  while (!frontier.empty()) grow([&](size_t j, int) { return (fl[j] & 2) != 0; });
+
+  struct Box {
+    int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1, y1 = -1;
+  };
+  std::vector<Box> box(static_cast<size_t>(n_seeds));
+  for (int y = 0; y < h; ++y) {
+    const int* lr = lab.data() + static_cast<size_t>(y + 1) * W + 1;
+    for (int x = 0; x < w; ++x) {
+      if (lr[x] < 0) continue;
+      Box& b = box[static_cast<size_t>(lr[x])];
+      b.x0 = std::min(b.x0, x);
+      b.y0 = std::min(b.y0, y);
+      b.x1 = std::max(b.x1, x);
+      b.y1 = std::max(b.y1, y);
+    }
   }
   // Phase 2: the corners the disc cannot reach, up to r + 1 steps further,
   // but never beyond the region's rectangle: a label does not flow out
-  // through a doorway into the space beyond.
+  // through a doorway into the space beyond. Only labelled cells next to an
+  // unlabelled free one can pass a label on: the others are left out of the
+  // first frontier (the order of the rest is kept, so the result is the same).
   frontier.clear();
-  for (size_t i = 0; i < lab.size(); ++i)
-    if (lab[i] >= 0) frontier.push_back(static_cast<uint32_t>(i));
+  for (int y = 0; y < h; ++y) {
+    const size_t p0 = static_cast<size_t>(y + 1) * W + 1;
+    for (int x = 0; x < w; ++x) {
+      const size_t i = p0 + x;
+      if (lab[i] < 0) continue;
+      bool open = false;
+      for (const Nb& nb : nbs) open = open || ((fl[i + nb.off] & 1) && lab[i + nb.off] < 0);
+      if (open) frontier.push_back(static_cast<uint32_t>(i));
+    }
+  }
   for (int step = 0; step <= r && !frontier.empty(); ++step)
-    grow([&](int x, int y, int l) {
+    grow([&](size_t j, int l) {
       const Box& b = box[static_cast<size_t>(l)];
+      const int x = static_cast<int>(j % W) - 1, y = static_cast<int>(j / W) - 1;
       return x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1;
     });
 
@@ -115,8 +164,9 @@ RoomSegmentation segment_rooms(const GridMap& map, const RoomSegConfig& cfg) {
   };
   std::vector<Acc> acc(static_cast<size_t>(n_seeds));
   for (int y = 0; y < h; ++y) {
+    const int* lr = lab.data() + static_cast<size_t>(y + 1) * W + 1;
     for (int x = 0; x < w; ++x) {
-      const int l = lab[static_cast<size_t>(y) * w + x];
+      const int l = lr[x];
       if (l < 0) continue;
       Acc& a = acc[static_cast<size_t>(l)];
       ++a.count;
@@ -145,8 +195,11 @@ RoomSegmentation segment_rooms(const GridMap& map, const RoomSegConfig& cfg) {
     remap[static_cast<size_t>(l)] = room.id;
     out.rooms.push_back(room);
   }
-  for (int& l : lab)
-    if (l >= 0) l = remap[static_cast<size_t>(l)];
+  for (int y = 0; y < h; ++y) {
+    const int* lr = lab.data() + static_cast<size_t>(y + 1) * W + 1;
+    int* o = out.labels.data() + static_cast<size_t>(y) * w;
+    for (int x = 0; x < w; ++x) o[x] = lr[x] >= 0 ? remap[static_cast<size_t>(lr[x])] : -1;
+  }
   return out;
 }
 

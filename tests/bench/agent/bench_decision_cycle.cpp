@@ -95,7 +95,7 @@ struct Robot {
 };
 
 struct CycleParts {
-  double fusion = 0, candidates = 0, minimap = 0, astar = 0, total = 0, wall = 0;
+  double fusion = 0, candidates = 0, segmentation = 0, minimap = 0, astar = 0, total = 0, wall = 0;
   bool offered = false;  // candidates were offered
 };
 
@@ -115,6 +115,7 @@ CycleParts decide(Robot& me, Robot& mate, const onboard::CandidateConfig& cc, co
   const onboard::GridMap& map = me.mapper.grid();
   auto rooms = onboard::segment_rooms(map, rc);
   onboard::attach_descriptions(map, rooms, {});
+  p.segmentation = ms_since(t1);  // part of `candidates`
   auto local = onboard::extract_geometric_candidates(map, rooms, cc);
   auto all = onboard::fuse_candidates(std::move(local), mate.candidates, cc.tau_dist);
   auto usable = [&](const Candidate& c) {
@@ -243,12 +244,13 @@ void BM_DecisionCycleHome(benchmark::State& st) {
     samples.push_back(p);
     st.SetIterationTime(p.total / 1e3);
   }
-  std::vector<double> tot, fus, can, mm, as, wall;
+  std::vector<double> tot, fus, can, seg, mm, as, wall;
   for (const auto& p : samples) {
     tot.push_back(p.total);
     wall.push_back(p.wall);
     fus.push_back(p.fusion);
     can.push_back(p.candidates);
+    seg.push_back(p.segmentation);
     mm.push_back(p.minimap);
     as.push_back(p.astar);
   }
@@ -264,6 +266,7 @@ void BM_DecisionCycleHome(benchmark::State& st) {
   std::printf("  map fusion  p50 %7.3f ms  p99 %7.3f ms\n", pct(fus, 0.5), pct(fus, 0.99));
   std::printf("  candidates  p50 %7.3f ms  p99 %7.3f ms  (segmentation, geometric, frontier, fusion)\n",
               pct(can, 0.5), pct(can, 0.99));
+  std::printf("   of which segmentation p50 %7.3f ms  p99 %7.3f ms\n", pct(seg, 0.5), pct(seg, 0.99));
   std::printf("  mini-map    p50 %7.3f ms  p99 %7.3f ms\n", pct(mm, 0.5), pct(mm, 0.99));
   std::printf("  A*          p50 %7.3f ms  p99 %7.3f ms\n", pct(as, 0.5), pct(as, 0.99));
   std::fflush(stdout);
