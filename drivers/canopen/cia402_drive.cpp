@@ -95,6 +95,7 @@ void Cia402Drive::configure(hal::Time now) {
 
 void Cia402Drive::enable(hal::Time now) {
   quick_stop_requested_ = false;
+  if (node_lost_) return;  // nothing to enable until the drive is heard again
   if (phase_ == DrivePhase::Idle || config_failed_) {
     configure(now);
     return;
@@ -171,6 +172,7 @@ void Cia402Drive::handle_emcy(const Emcy& e, hal::Time /*now*/) {
 }
 
 void Cia402Drive::handle_heartbeat(NmtState s, hal::Time now) {
+  node_lost_ = false;
   if (retry_on_heartbeat_ && phase_ == DrivePhase::Fault) {
     retry_on_heartbeat_ = false;
     ++stats_.config_retries;
@@ -182,7 +184,10 @@ void Cia402Drive::handle_heartbeat(NmtState s, hal::Time now) {
 }
 
 void Cia402Drive::node_lost(hal::Time /*now*/) {
-  if (phase_ != DrivePhase::Idle) set_fault("heartbeat lost: the drive is off the bus or bus-off");
+  if (phase_ == DrivePhase::Idle) return;
+  node_lost_ = true;
+  actual_velocity_ = 0;  // no feedback: not reported as still turning
+  set_fault("heartbeat lost: the drive is off the bus or bus-off");
 }
 
 uint16_t Cia402Drive::mode_bits() {

@@ -89,6 +89,10 @@ class Cia402Drive {
   hal::Time last_rpdo_{0};
   bool rpdo_sent_once_ = false;
   bool quick_stop_requested_ = false;
+  // The master lost the drive's heartbeat (bus-off, cable): it stays in Fault,
+  // and enable() does nothing, until a heartbeat is heard again (its last
+  // statusword and velocities are stale meanwhile).
+  bool node_lost_ = false;
 
   uint16_t statusword_ = 0;
   bool have_tpdo_ = false;

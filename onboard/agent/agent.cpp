@@ -8,6 +8,10 @@
 
 namespace dvlc::onboard {
 
+namespace {
+constexpr double kMaxSnapshotScanSkewS = 1.0;  // a sweep further from the images gives no depth
+}  // namespace
+
 const char* to_string(Phase p) {
   switch (p) {
     case Phase::WaitMission: return "wait_mission";
@@ -37,6 +41,7 @@ Agent::Agent(AgentConfig cfg, hal::RobotHal hal, Reasoner& reasoner, TeamLink& l
       events_(std::move(events)),
       mapper_(std::make_unique<OccupancyMapper>(cfg_.grid, cfg_.mapper)),
       motion_(cfg_, hal_),
+      actuator_health_(hal_.base, hal_.arm),
       history_(static_cast<size_t>(cfg_.max_history)) {
   for (const auto& r : cfg_.team)
     if (r.id != cfg_.self.id) team_[r.id] = Teammate{};
@@ -106,7 +111,9 @@ void Agent::tick() {
     halt();
     return;
   }
-  motion_.update(mapper_->grid(), pose_, now_s());
+  actuators_tick();  // a faulted body commands nothing (agent_actuators.cpp)
+  motion_.set_speed_factor(hal_.lidar ? scan_watchdog_.speed_factor(now_s()) : 1.0);
+  if (!immobile()) motion_.update(mapper_->grid(), pose_, now_s());
   if (phase_ == Phase::Allocating) allocation_tick();
   if (phase_ != Phase::Running) {
     // Heard while waiting: a restarted robot is noticed and brought up to date.
@@ -122,17 +129,20 @@ void Agent::tick() {
     return;
   }
   broadcast_periodic();
-  perception_tick();
-  rooms_tick();
-  assist_tick();
+  if (!immobile()) {
+    perception_tick();
+    rooms_tick();
+    assist_tick();
+  }
   requests_tick();
-  explore_tick();
+  if (!immobile()) explore_tick();
   termination_tick();
 }
 
 void Agent::ingest_sensors() {
   auto scan = hal_.lidar ? hal_.lidar->poll() : std::nullopt;
-  if (!scan) return;
+  // Only fresh sweeps enter the map: not repeated, late or empty ones.
+  if (!scan || !scan_watchdog_.accept(*scan, now_s())) return;
   last_scan_ = *scan;
   scan_history_.push_back(*scan);
   if (scan_history_.size() > 8) scan_history_.pop_front();
@@ -166,6 +176,10 @@ std::shared_ptr<Agent::Snapshot> Agent::snapshot(const std::vector<size_t>& came
   snap->scan = last_scan_;
   for (const auto& s : scan_history_)
     if (std::llabs((s.stamp - stamp).count()) < std::llabs((snap->scan.stamp - stamp).count())) snap->scan = s;
+  // No sweep near the images (LiDAR dropout): no depth from a stale sweep,
+  // the grounding falls back to the map.
+  if (std::llabs((snap->scan.stamp - stamp).count()) > hal::from_seconds(kMaxSnapshotScanSkewS).count())
+    snap->scan = hal::LidarScan{stamp, {}, {}};
   // Grounding uses one pose for camera and LiDAR: the sweep's own pose.
   snap->pose = pose_at(snap->scan.stamp);
   return snap;
@@ -284,6 +298,7 @@ void Agent::broadcast_periodic() {
   RobotStateMsg s;
   s.pose = pose_;
   s.mode = no_candidates_ && mode_ == Mode::Explore && !goal_ ? "idle" : to_string(mode_);
+  if (immobile()) s.mode = kFaultMode;  // teammates hand it no jobs
   s.has_goal = goal_.has_value();
   if (goal_) s.goal = goal_->position;
   s.steps = steps_;
@@ -348,6 +363,10 @@ void Agent::poll_reasoner() {
 }
 
 void Agent::on_reply(const Pending& p, const ReasonerReply& r) {
+  // A faulted body takes no decision that would move it.
+  if (immobile() && p.purpose != "propose" && p.purpose != "review" && p.purpose != "summary" &&
+      p.purpose != "terminate")
+    return;
   if (p.purpose == "propose" || p.purpose == "review") return on_allocation_reply(p, r.reply);
   if (p.purpose == "verify") return on_verification(p, r.reply);
   if (p.purpose == "ground") return on_grounding(p, r.reply);

@@ -13,9 +13,11 @@
 #include <vector>
 
 #include "hal/robot_hal.hpp"
+#include "onboard/agent/actuator_health.hpp"
 #include "onboard/agent/agent_config.hpp"
 #include "onboard/agent/agent_events.hpp"
 #include "onboard/agent/motion_controller.hpp"
+#include "onboard/agent/scan_watchdog.hpp"
 #include "onboard/agent/task_history.hpp"
 #include "onboard/exploration/candidate.hpp"
 #include "onboard/mapping/occupancy_mapper.hpp"
@@ -65,6 +67,8 @@ class Agent {
   const TaskHistory& history() const { return history_; }
   const AgentConfig& config() const { return cfg_; }
   const CycleTimes& cycle_times() const { return cycle_times_; }
+  const ActuatorHealth& actuator_health() const { return actuator_health_; }
+  const ScanWatchdog& scan_watchdog() const { return scan_watchdog_; }
   // Called with each mini-map the exploration decision saw.
   void set_minimap_sink(std::function<void(const hal::Image&, int step)> s) { minimap_sink_ = std::move(s); }
   // The current mini-map, rendered on demand (for status and pictures).
@@ -156,6 +160,12 @@ class Agent {
   void on_handle_grounding(const Pending& p, const Json& reply);
   void on_door_check(const Pending& p, const Json& reply);
   void requests_tick();
+  // agent_actuators.cpp: actuator faults and LiDAR freshness (issue 9)
+  void actuators_tick();
+  void on_actuator_fault();
+  void on_actuator_recovery();
+  bool immobile() const { return actuator_health_.faulted(); }
+  bool teammate_can_assist(int id) const;  // alive, and its actuators not faulted
   // agent_pick.cpp: picking objects up, for itself or for a teammate
   void on_pick_request(int from, const AssistRequestMsg& m);
   void request_pick(const std::string& object, hal::Vec2 where);
@@ -182,6 +192,8 @@ class Agent {
 
   std::unique_ptr<OccupancyMapper> mapper_;
   MotionController motion_;
+  ActuatorHealth actuator_health_;
+  ScanWatchdog scan_watchdog_;
   TaskHistory history_;
   RoomSegmentation rooms_;
   std::map<int, std::string> room_types_;

@@ -98,17 +98,16 @@ void Agent::on_assist_request(int from, const AssistRequestMsg& m) {
   d->request_id = m.request_id;
   d->requester = from;
   if (d->state == DoorState::Seen) d->state = DoorState::Requested;
-  const bool capable = (cfg_.self.can(m.capability) && hal_.arm) || cfg_.ablations.no_capability_awareness;
+  const bool capable =
+      ((cfg_.self.can(m.capability) && hal_.arm) || cfg_.ablations.no_capability_awareness) && !immobile();
   if (!capable || job_) return;
   // One helper: the preferred one if it is alive and able, else the lowest id.
   int chosen = -1;
   auto able = [&](int id) {
     if (id == cfg_.self.id) return capable;
     for (const auto& r : cfg_.team)
-      if (r.id == id) {
-        auto it = team_.find(id);
-        return (r.can(m.capability) || cfg_.ablations.no_capability_awareness) && it != team_.end() && !it->second.lost;
-      }
+      if (r.id == id)
+        return (r.can(m.capability) || cfg_.ablations.no_capability_awareness) && teammate_can_assist(id);
     return false;
   };
   if (m.preferred_robot >= 0 && able(m.preferred_robot)) {
@@ -152,7 +151,7 @@ void Agent::finish_job(bool success) {
   if (job_->kind == AssistJob::Kind::Pick) return finish_pick(success);
   trace(cfg_.self.id, now_s(), "job %s in stage %d", success ? "done" : "FAILED", static_cast<int>(job_->stage));
   halt();
-  if (hal_.arm) hal_.arm->command_joints(kStowed);
+  if (hal_.arm && !job_->actuator_fault) hal_.arm->command_joints(kStowed);
   for (auto& d : doors_)
     if (dist(d.position, job_->door) < cfg_.same_target_distance) {
       d.state = success ? DoorState::Opened : DoorState::Seen;

@@ -20,6 +20,8 @@ const char* to_string(AgentEventKind k) {
     case AgentEventKind::Fallback: return "fallback";
     case AgentEventKind::TeammateLost: return "teammate_lost";
     case AgentEventKind::TeammateBack: return "teammate_back";
+    case AgentEventKind::ActuatorFault: return "actuator_fault";
+    case AgentEventKind::ActuatorRecovered: return "actuator_recovered";
   }
   return "?";
 }

@@ -21,6 +21,8 @@ enum class AgentEventKind {
   Fallback,      // a reasoner reply was replaced or a stage failed (detail: why)
   TeammateLost,  // a teammate went silent and is presumed lost (detail: "robot N")
   TeammateBack,  // a teammate presumed lost is heard again (detail: "robot N")
+  ActuatorFault,      // this robot's base or arm faulted: stopped, job given up (detail: the statement)
+  ActuatorRecovered,  // its actuators are usable again
 };
 
 struct AgentEvent {

@@ -195,7 +195,7 @@ void Agent::handle_door_sighting(hal::Vec2 door, const hal::Pose& seen_from) {
   d.approach = {door.x + 0.75 * dx / n, door.y + 0.75 * dy / n};
   d.requester = cfg_.self.id;
   const bool capable = cfg_.self.can("open_door") || cfg_.ablations.no_capability_awareness;
-  if (capable && hal_.arm && !job_) {
+  if (capable && hal_.arm && !job_ && !immobile()) {
     d.state = DoorState::Assigned;
     d.helper = cfg_.self.id;
     d.request_id = next_request_id_++;
@@ -214,7 +214,7 @@ void Agent::handle_door_sighting(hal::Vec2 door, const hal::Pose& seen_from) {
   set_mode(Mode::Request);
   int preferred = -1;
   for (const auto& r : cfg_.team)
-    if (r.id != cfg_.self.id && r.can("open_door") && !team_[r.id].lost) {
+    if (r.id != cfg_.self.id && r.can("open_door") && teammate_can_assist(r.id)) {
       preferred = r.id;
       break;
     }

@@ -87,15 +87,14 @@ void Agent::on_pick_request(int from, const AssistRequestMsg& m) {
       link_.publish(AssistDoneMsg{m.request_id, from, true});  // done already: say so again
       return;
     }
-  const bool capable = (cfg_.self.can(m.capability) || cfg_.ablations.no_capability_awareness) && hal_.arm;
-  if (!capable || job_) return;  // a busy helper is asked again later
+  const bool capable =
+      (cfg_.self.can(m.capability) || cfg_.ablations.no_capability_awareness) && hal_.arm && !immobile();
+  if (!capable || job_) return;  // a busy (or faulted) helper is asked again later
   auto able = [&](int id) {
     if (id == cfg_.self.id) return true;
     for (const auto& r : cfg_.team)
-      if (r.id == id) {
-        auto it = team_.find(id);
-        return (r.can(m.capability) || cfg_.ablations.no_capability_awareness) && it != team_.end() && !it->second.lost;
-      }
+      if (r.id == id)
+        return (r.can(m.capability) || cfg_.ablations.no_capability_awareness) && teammate_can_assist(id);
     return false;
   };
   int chosen = -1;
@@ -139,7 +138,7 @@ void Agent::finish_pick(bool success) {
   if (!job_) return;
   trace(cfg_.self.id, now_s(), "pick job %s in stage %d", success ? "done" : "FAILED", static_cast<int>(job_->stage));
   halt();
-  if (hal_.arm) {
+  if (hal_.arm && !job_->actuator_fault) {
     hal_.arm->command_joints(kStowed);
     if (!success) hal_.arm->set_gripper(false);
   }

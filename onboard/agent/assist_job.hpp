@@ -40,6 +40,7 @@ struct Agent::AssistJob {
   size_t waypoint = 0;
   bool waiting_reply = false;
   bool refined = false;  // the handle was re-located with the camera facing it
+  bool actuator_fault = false;  // given up on an actuator fault: nothing more is commanded
 };
 
 }  // namespace dvlc::onboard

@@ -74,16 +74,16 @@ void MotionController::stop() {
 
 void MotionController::command(const VelocityCommand& c, const hal::Pose& pose) {
   if (hal_.flight) {
-    double vx = c.vx, vy = c.vy;
+    double vx = c.vx * speed_factor_, vy = c.vy * speed_factor_;
     // The geofence holds below every planner: never fly out of it.
     const double lookahead = 0.5;
     if (!cfg_.geofence.contains({pose.x + vx * lookahead, pose.y + vy * lookahead})) vx = vy = 0;
     hal_.flight->command(vx, vy, 0.0, 0.0);
   } else if (hal_.base) {
-    double v = c.v;
+    double v = c.v * speed_factor_;
     const hal::Vec2 ahead{pose.x + std::cos(pose.yaw) * v * 0.5, pose.y + std::sin(pose.yaw) * v * 0.5};
     if (!cfg_.geofence.contains(ahead)) v = 0;
-    hal_.base->command(v, c.omega);
+    hal_.base->command(v, c.omega * speed_factor_);
   }
 }
 
@@ -135,6 +135,14 @@ MotionStatus MotionController::update(const GridMap& map, const hal::Pose& pose,
   last_t_ = t_s;
   last_pose_ = pose;
   if (status_ != MotionStatus::Moving || !goal_) return status_;
+  if (speed_factor_ <= 0.0) {
+    // Held: no command but zero, and the stuck and replan clocks wait too.
+    if (hal_.flight) hal_.flight->hover();
+    if (hal_.base) hal_.base->command(0, 0);
+    stuck_since_ = t_s;
+    stuck_ref_ = {pose.x, pose.y};
+    return status_;
+  }
 
   if (dist({pose.x, pose.y}, *goal_) <= tolerance_) {
     stop();

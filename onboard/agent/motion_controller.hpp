@@ -29,6 +29,9 @@ class MotionController {
   MotionStatus update(const GridMap& map, const hal::Pose& pose, double t_s);
   // Turns the body in place towards a bearing (ground base); true when facing.
   bool face(const hal::Pose& pose, double yaw, double tolerance = 0.08);
+  // Scales every motion command (1 = as planned, 0 = hold where it is, e.g.
+  // with no fresh LiDAR sweep); a held body is not "stuck".
+  void set_speed_factor(double f) { speed_factor_ = f; }
   MotionStatus status() const { return status_; }
   std::optional<hal::Vec2> goal() const { return goal_; }
   const MotionStats& stats() const { return stats_; }
@@ -52,6 +55,7 @@ class MotionController {
   hal::Pose last_pose_;
   hal::Vec2 velocity_;
   int blocked_count_ = 0;
+  double speed_factor_ = 1.0;
   double stuck_since_ = -1;
   hal::Vec2 stuck_ref_;
   MotionStats stats_;

@@ -167,16 +167,19 @@ std::string expected_behaviour(const FaultPlan& f) {
       return "each call fails after the connect timeout (5 s); with no built-in fallback the agent explores on the "
              "geometric choice meanwhile, and its calls reach the model again after the outage";
     case FaultKind::LidarDropout:
-      return "the map stops growing for the dropout; the robot keeps its route on the map it has and no collision";
+      return "no sweep enters the map while none is fresh; the robot slows 0.6 s and holds 1.2 s after the last fresh "
+             "sweep, resumes at the next one; no collision";
     case FaultKind::BlackCamera:
       return "no false detections by the robot with the black camera; its teammates find the targets";
     case FaultKind::DoorRetry: return "the first pull fails; the manipulator checks the door, pulls again, opens it";
     case FaultKind::CanBusOff:
-      return "the drives quick-stop on the lost master heartbeat, the master reports Fault; the manipulator should "
-             "report it and the team re-plan without it (doors it was to open stay closed)";
+      return "the drives quick-stop on the lost master heartbeat, the master reports Fault; the manipulator stops, "
+             "gives its job back (failed AssistDone), tells the team (statement, mode fault) and takes no job while "
+             "faulted; the requester asks again; it rejoins if the bus recovers";
     case FaultKind::DriveFault:
-      return "the left wheel drive faults at its first motion after T (EMCY, CiA 402 Fault); the manipulator should "
-             "stop, report it, and nothing keep moving";
+      return "the left wheel drive faults at its first motion after T (EMCY, CiA 402 Fault); the manipulator "
+             "quick-stops everything, gives its job back and reports it; it rejoins when a probe (fault reset) "
+             "brings the drive back";
   }
   return "";
 }

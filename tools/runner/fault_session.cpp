@@ -248,7 +248,16 @@ json FaultSession::report(const json& timeline, const sim::Scenario& sc, const s
     for (const auto& l : lidars_) dropped += l->dropped();
     injected["sweeps_dropped"] = dropped;
     injected["collisions"] = world.stats().collisions;
-    f["detected_by"] = "not detected: the agent keeps no sensor watchdog";
+    // The agent's LiDAR watchdog: no fresh sweep -> slowed, then held.
+    if (const auto it = agents.find(plan_.robot); it != agents.end()) {
+      const auto& s = it->second->scan_watchdog().stats();
+      injected["holds"] = s.holds;
+      injected["held_s"] = r1(s.held_s);
+      injected["longest_sweep_gap_s"] = r1(s.longest_gap_s);
+      checks["held_without_fresh_sweeps"] = s.holds > 0;
+    }
+    checks["no_collision"] = world.stats().collisions == 0;
+    f["detected_by"] = "the agent's scan watchdog (ScanWatchdog): slows after 0.6 s, holds after 1.2 s without a fresh sweep";
   }
   if (k == FaultKind::BlackCamera) {
     uint64_t frames = 0;
@@ -283,13 +292,25 @@ json FaultSession::report(const json& timeline, const sim::Scenario& sc, const s
     injected["at_s"] = struck_s_ < 0 ? json() : json(r1(struck_s_));
     injected["on_can"] = can_injected_;
     if (!can_injected_) f["not_injected"] = "no robot on CAN (--direct-actuators?)";
-    // The agent's own account: any event of the manipulator naming a fault after the strike.
-    bool reported = false;
-    for (const auto& e : timeline)
-      if (e["t"].get<double>() >= struck_s_ && e["detail"].get<std::string>().find("actuator") != std::string::npos)
-        reported = true;
-    checks["manipulator_reported_fault"] = reported;
-    if (!reported) f["detected_by"] = "not detected by the agent: it does not read the actuators' fault state";
+    // The agent's own account: its actuator_fault event after the strike; no
+    // job accepted between that and its recovery (if any).
+    double seen = -1, back = -1;
+    int victim_id = -1, accepted_while_faulted = 0;
+    for (const auto& e : timeline) {
+      const double t = e["t"].get<double>();
+      if (struck_s_ < 0 || t < struck_s_) continue;
+      if (seen < 0 && is(e, "actuator_fault")) {
+        seen = t;
+        victim_id = e["robot"].get<int>();
+      }
+      if (seen >= 0 && back < 0 && is(e, "actuator_recovered") && e["robot"].get<int>() == victim_id) back = t;
+      if (seen >= 0 && back < 0 && is(e, "assist_accept") && e["robot"].get<int>() == victim_id) ++accepted_while_faulted;
+    }
+    if (seen >= 0) f["detect_s"] = std::round((seen - struck_s_) * 100) / 100;
+    injected["recovered_at_s"] = back < 0 ? json() : json(r1(back));
+    checks["manipulator_reported_fault"] = seen >= 0;
+    checks["no_job_while_faulted"] = seen >= 0 && accepted_while_faulted == 0;
+    f["detected_by"] = seen >= 0 ? "the agent's ActuatorHealth (base/arm state Fault)" : "not detected by the agent";
   }
   f["injected"] = injected;
   f["checks"] = checks;

@@ -7,3 +7,18 @@ if(TARGET dvlc_runner)
     LABELS integration
     TIMEOUT 240)
 endif()
+
+# Actuator faults (CAN bus-off, a drive faulting mid-motion) and LiDAR dropout
+# against real agents in a small building, the manipulator on CAN (issue 9).
+if(TARGET dvlc_runner)
+  dvlc_test(NAME test_actuator_faults
+    SOURCES test_actuator_faults.cpp
+    DEPS dvlc_runner dvlc_security_world
+    LABELS integration failsafe
+    TIMEOUT 240)
+endif()
+dvlc_test(NAME test_lidar_dropout
+  SOURCES test_lidar_dropout.cpp
+  DEPS dvlc_security_world
+  LABELS integration failsafe
+  TIMEOUT 180)

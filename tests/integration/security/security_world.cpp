@@ -57,6 +57,7 @@ onboard::TeamConfig default_team() {
 }
 
 SecurityWorld::SecurityWorld(SecurityWorldOptions opt) : scenario_(small_building()), team_(default_team()) {
+  before_world_step_ = opt.before_world_step;
   geofence_ = opt.geofence.value_or(onboard::Geofence{-0.5, -0.5, scenario_.size.x + 0.5, scenario_.size.y + 0.5});
   world_ = std::make_unique<sim::World>(scenario_, sim::WorldOptions{});
   bus_ = std::make_unique<onboard::MemoryTeamBus>(world_->clock(), std::chrono::milliseconds(50), 0.0, 7);
@@ -107,6 +108,7 @@ SecurityWorld::SecurityWorld(SecurityWorldOptions opt) : scenario_(small_buildin
     c.local.radius = me->radius;
     robots_.push_back(std::move(r));
     Robot& rr = robots_.back();
+    if (opt.before_agent) opt.before_agent(*world_, rr);
     onboard::TeamLink& link = rr.link ? *rr.link : static_cast<onboard::TeamLink&>(*rr.raw_link);
     auto* events = &rr.events;
     rr.agent = std::make_unique<onboard::Agent>(c, rr.sim->hal(), *rr.reasoner, link,
@@ -125,7 +127,10 @@ void SecurityWorld::start_mission() {
 }
 
 void SecurityWorld::tick(const std::function<void()>& check) {
-  for (int i = 0; i < steps_per_tick_; ++i) world_->step();
+  for (int i = 0; i < steps_per_tick_; ++i) {
+    if (before_world_step_) before_world_step_();
+    world_->step();
+  }
   for (auto& r : robots_) {
     r.agent->tick();
     if (check) check();

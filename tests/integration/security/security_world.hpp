@@ -40,6 +40,11 @@ struct SecurityWorldOptions {
   std::function<std::unique_ptr<onboard::Reasoner>(int id, const hal::Clock&)> reasoner;
   // Wraps robot `id`'s raw link (default: none).
   std::function<std::unique_ptr<onboard::TeamLink>(int id, onboard::MemoryTeamLink&, const hal::Clock&)> wrap_link;
+  // Called with each robot before its agent is built: the agent gets what is
+  // in robot.sim->hal() afterwards (actuators on CAN, a faulty LiDAR, ...).
+  std::function<void(sim::World&, Robot&)> before_agent;
+  // Called before every world step (CAN cycles of a manipulator on CAN).
+  std::function<void()> before_world_step;
 };
 
 class SecurityWorld {
@@ -67,6 +72,7 @@ class SecurityWorld {
   std::unique_ptr<onboard::MemoryTeamBus> bus_;
   std::vector<Robot> robots_;
   int steps_per_tick_ = 1;
+  std::function<void()> before_world_step_;
 };
 
 }  // namespace dvlc::sectest
