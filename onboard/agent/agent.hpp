@@ -65,6 +65,9 @@ class Agent {
   AgentStatus status() const;
   const GridMap& map() const { return mapper_->grid(); }
   const TaskHistory& history() const { return history_; }
+  // A daemon restart (agent_restore.cpp): continue from a saved history, map
+  // (fused like a teammate's cells) and step count; false if `cells` does not fit the map.
+  bool restore(const TaskHistory& history, const std::vector<Cell>& cells, int steps);
   const AgentConfig& config() const { return cfg_; }
   const CycleTimes& cycle_times() const { return cycle_times_; }
   const ActuatorHealth& actuator_health() const { return actuator_health_; }

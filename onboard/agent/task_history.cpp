@@ -30,6 +30,12 @@ bool TaskHistory::add_found(const FoundTarget& f, double same_distance, const st
   return true;
 }
 
+void TaskHistory::restore(const std::vector<HistoryEntry>& entries, const std::vector<FoundTarget>& found) {
+  entries_.clear();
+  found_ = found;
+  for (const auto& e : entries) add(e.action_robot_id, e.statement);
+}
+
 std::string found_statement(const std::string& target, bool is_room, hal::Vec2 p) {
   char buf[160];
   std::snprintf(buf, sizeof(buf), "found %s%s at (%.1f, %.1f)", is_room ? "room " : "", target.c_str(), p.x, p.y);
@@ -37,4 +43,3 @@ std::string found_statement(const std::string& target, bool is_room, hal::Vec2 p
 }
 
 }  // namespace dvlc::onboard
-

@@ -28,6 +28,8 @@ class TaskHistory {
   const std::vector<FoundTarget>& found() const { return found_; }
   std::vector<HistoryEntry> entries() const { return {entries_.begin(), entries_.end()}; }
   size_t size() const { return entries_.size(); }
+  // Replaces the content with another history's (a saved one), trimmed to this one's bound.
+  void restore(const std::vector<HistoryEntry>& entries, const std::vector<FoundTarget>& found);
 
  private:
   size_t max_;

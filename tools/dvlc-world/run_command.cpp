@@ -17,10 +17,11 @@ void add_world_server_options(CLI::App& app, WorldServerOptions& o) {
   app.add_option("--robot-config", o.robot_configs, "robot YAML whose can: bus gets simulated drives (repeat)");
   app.add_option("--sim-domain", o.link.domain_id, "DDS domain of the simulator link");
   app.add_option("--cyclonedds", o.link.cyclone_config, "Cyclone DDS XML (default $CYCLONEDDS_URI)");
-  app.add_option("--ack-timeout", o.ack_timeout_s, "wall seconds before a silent robot is presumed dead");
+  app.add_option("--ack-timeout", o.ack_timeout_s, "wall seconds before a silent robot is presumed dead (default 3)");
   app.add_option("--connect-timeout", o.connect_timeout_s, "wall seconds to wait for every robot at the start");
   app.add_option("--control-period", o.control_period_s, "sim seconds per lockstep tick");
   app.add_flag("!--no-progress", o.progress, "no progress line on stderr");
+  app.add_option("--drive-trace", o.drive_trace, "write the simulated wheel drives' state each tick (JSON lines) to FILE");
 }
 
 int run_world_server_command(const WorldServerOptions& o) { return run_world_server(o); }

@@ -17,6 +17,7 @@
 #include "onboard/daemon/robot_config.hpp"
 #include "sim_hal/devices/sim_can_drives.hpp"
 #include "sim_hal/world/world.hpp"
+#include "tools/dvlc-world/drive_trace.hpp"
 #include "tools/runner/mission_runner.hpp"
 #include "tools/runner/mission_setup.hpp"
 
@@ -63,6 +64,7 @@ class WorldServer {
   onboard::TeamConfig team_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::SimLink> link_;
+  std::unique_ptr<DriveTrace> trace_;
   std::vector<Slot> slots_;
   MissionTimeline tl_;
   uint64_t tick_ = 0;
@@ -119,6 +121,7 @@ void WorldServer::setup() {
     ids.push_back(start.id);
     slots_.push_back(std::move(s));
   }
+  trace_ = std::make_unique<DriveTrace>(opt_.drive_trace);
   std::string err;
   link_ = sim::SimLink::open_world(opt_.link, ids, &err);
   if (!link_) throw std::runtime_error(err);
@@ -390,6 +393,8 @@ int WorldServer::run() {
       break;
     }
     for (int i = 0; i < steps_per_tick; ++i) step_world();
+    for (auto& s : slots_)
+      if (s.can && trace_->enabled()) trace_->record(tick_, world_->time_s(), s.id, s.live, s.robot->ground(), *s.can);
     if (opt_.speed > 0) {
       const auto due = run0 + std::chrono::duration_cast<Steady::duration>(
                                   std::chrono::duration<double>((world_->time_s() - sim0) / opt_.speed));

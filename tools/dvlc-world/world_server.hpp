@@ -26,11 +26,16 @@ struct WorldServerOptions {
   double speed = 1.0;                     // at most this times real time; 0 = unpaced
   std::optional<double> budget_s;         // default: the scenario's
   double control_period_s = 0.1;
-  double ack_timeout_s = 2.0;             // wall
+  // Wall seconds without an ack before a robot is presumed dead: 3 s, the
+  // same bound as the team link's "a dead teammate is noticed within 3 s"
+  // (a daemon slowed by load is not dropped by the world before its
+  // teammates would drop it); --ack-timeout to change it.
+  double ack_timeout_s = 3.0;
   double connect_timeout_s = 60.0;        // wall: every robot's hello before the first tick
   std::string out_dir;                    // report.json, report.md; "" = none
   sim::SimLinkConfig link;
   bool progress = true;
+  std::string drive_trace;                // "" = off; else a JSON line per tick per CAN robot (drive_trace.hpp)
 };
 
 // Runs the mission; 0 when a report was written (whatever its success), 1

@@ -169,6 +169,8 @@ void add_launch_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--bin-dir", o->bin_dir, "folder of dvlc-world and dvlcd (default: next to dvlc)");
   cmd->add_option("--robot-config", o->robot_configs, "use these robot YAMLs instead of generated ones (repeat)");
   cmd->add_option("--reasoning-latency", o->reasoning_latency_s, "built-in reasoner's modelled latency (sim s)");
+  cmd->add_option("--ack-timeout", o->world_ack_timeout_s,
+                  "wall seconds without a daemon's ack before the world presumes it dead (default 3, the team's liveliness bound)");
   cmd->add_flag("--no-can", o->no_can, "the manipulator's base and arm over the simulator link, not the UDP CAN bus");
   cmd->add_flag("--prepare-only", *prepare, "write the robot configs and print the command lines, start nothing");
   cmd->callback([o, prepare, &exit_code] { exit_code = launch(*o, *prepare); });

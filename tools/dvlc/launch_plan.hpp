@@ -24,7 +24,7 @@ struct LaunchOptions {
   std::vector<std::string> robot_configs;  // given YAMLs instead of generated ones
   int can_group = 0;            // 239.0.<group>.<robot id>; 0 = from the team domain
   double reasoning_latency_s = 0.5;
-  double world_ack_timeout_s = 2.0;
+  double world_ack_timeout_s = 3.0;  // dvlc-world --ack-timeout (world_server.hpp)
   bool no_can = false;          // the manipulator's base and arm over the simulator link (no UDP CAN bus)
 };
 

@@ -12,6 +12,7 @@
 #include "drivers/camera/video_capture_camera.hpp"
 #include "drivers/lidar/vlp16_lidar.hpp"
 #include "drivers/odometry/udp_pose_source.hpp"
+#include "onboard/daemon/saved_agent_state.hpp"
 #include "tools/runner/mission_setup.hpp"
 #include "tools/runner/reasoner_factory.hpp"
 
@@ -57,6 +58,7 @@ RobotDaemon::RobotDaemon(onboard::RobotConfig cfg, onboard::TeamConfig team) : c
 
 RobotDaemon::~RobotDaemon() {
   agent_.reset();
+  auth_.reset();
   link_.reset();
   dds_.reset();
 }
@@ -71,8 +73,8 @@ onboard::DaemonHooks RobotDaemon::hooks() {
   h.quick_stop = [this] { quick_stop(); };
   h.tell_team = [this](const std::string& r) { tell_team(r); };
   h.save_state = [this](onboard::StateStore& s) { save_state(s); };
-  h.restore_state = [this](const std::optional<json>& hist, const std::optional<std::vector<uint8_t>>&) {
-    if (hist && hist->is_object()) restored_ = *hist;
+  h.restore_state = [this](const std::optional<json>& hist, const std::optional<std::vector<uint8_t>>& map) {
+    restore_state(hist, map);
   };
   h.status = [this] { return status_line(); };
   return h;
@@ -102,10 +104,21 @@ SetupStatus RobotDaemon::configure() {
     spdlog::info("{}: mission from the operator: \"{}\"", cfg_.name, m);
     pending_mission_ = m;
   });
-  agent_ = std::make_unique<onboard::Agent>(onboard::to_agent_config(cfg_, team_), hal_, *reasoner_, *link_,
+  if (!cfg_.team.fleet_key_file.empty()) {
+    onboard::AuthOptions ao;
+    for (const auto& r : team_.robots) ao.team.push_back(r.description.id);
+    const hal::Clock& fleet_clock = cfg_.hal == onboard::HalBackend::Sim ? *clock_ : static_cast<const hal::Clock&>(realtime_);
+    auth_ = onboard::AuthenticatedTeamLink::open(*link_, cfg_.team.fleet_key_file, fleet_clock, ao, &err);
+    if (!auth_) return SetupStatus::failure(cfg_.file + ": team.fleet_key_file: " + err);
+    spdlog::info("{}: team messages authenticated (fleet key {}, {} clock, max age {} s)", cfg_.name,
+                 auth_->fingerprint(), cfg_.hal == onboard::HalBackend::Sim ? "sim" : "system",
+                 std::chrono::duration_cast<std::chrono::seconds>(ao.max_age).count());
+  }
+  agent_ = std::make_unique<onboard::Agent>(onboard::to_agent_config(cfg_, team_), hal_, *reasoner_, team_link(),
                                             [this](const onboard::AgentEvent& e) { on_event(e); });
   spdlog::info("{}: agent ready (team domain {}, {} teammates, reasoner {})", cfg_.name, lc.domain_id,
                team_.robots.size() - 1, reasoner_name_);
+  apply_saved_state();
   if (remote_)
     hello_ = json{{"type", drone_ ? "drone" : "mobile_manipulator"}, {"pid", static_cast<int>(getpid())}, {"name", cfg_.name}}
                  .dump();
@@ -199,6 +212,8 @@ SetupStatus RobotDaemon::configure_hardware() {
 
 SetupStatus RobotDaemon::activate() {
   started_wall_ = std::chrono::steady_clock::now();
+  std::printf("LIFECYCLE robot=%d active wall_ms=%lld\n", cfg_.id, wall_ms());  // for the SIGTERM test
+  std::fflush(stdout);
   // The CAN drives are enabled by CanActuators::poll() once configured; the
   // agent moves nothing before a mission.
   return SetupStatus::success();
@@ -212,6 +227,7 @@ void RobotDaemon::cycle() {
   }
   const bool was_done = agent_->done();
   agent_->tick();
+  log_rejections();
   poll_teammates();
   if (remote_ && (clock_->now() >= next_status_ || agent_->done() != was_done)) {
     remote_->send_status(status_json(false).dump());
@@ -312,8 +328,28 @@ void RobotDaemon::tell_team(const std::string& reason) {
   s.pose = st.pose;
   s.mode = "idle";
   s.steps = st.steps;
-  dds_->publish(s);
+  team_link().publish(s);
   spdlog::info("{}: told the team it stops ({}); {} team bytes sent", cfg_.name, reason, dds_->stats().bytes_sent);
+}
+
+void RobotDaemon::restore_state(const std::optional<json>& hist, const std::optional<std::vector<uint8_t>>& map) {
+  if (!hist || !hist->is_object()) return;
+  restored_ = *hist;
+  std::string err;
+  saved_ = onboard::SavedAgentState::parse(*hist, map, &err);
+  if (!saved_) spdlog::error("{}: saved state under {} not restored: {}", cfg_.name, cfg_.state_dir, err);
+}
+
+void RobotDaemon::apply_saved_state() {
+  if (!saved_) return;
+  std::string err;
+  if (!saved_->apply(*agent_, &err)) spdlog::warn("{}: {}", cfg_.name, err);
+  // What the agent holds now (not what the files said): the SIGTERM test compares it with the files.
+  const std::string now = onboard::SavedAgentState::of(*agent_).summary();
+  spdlog::info("{}: restored history, map and step count (start {}): {}", cfg_.name, restored_.value("starts", 0) + 1, now);
+  std::printf("RESTORED robot=%d %s\n", cfg_.id, now.c_str());
+  std::fflush(stdout);
+  saved_.reset();
 }
 
 void RobotDaemon::save_state(onboard::StateStore& store) {
@@ -321,23 +357,13 @@ void RobotDaemon::save_state(onboard::StateStore& store) {
   h["robot"] = cfg_.id;
   h["starts"] = h.value("starts", 0) + 1;
   if (agent_) {
-    json entries = json::array();
-    for (const auto& e : agent_->history().entries()) entries.push_back({{"robot", e.action_robot_id}, {"statement", e.statement}});
-    h["entries"] = entries;
-    json found = json::array();
-    for (const auto& f : agent_->history().found())
-      found.push_back({{"target", f.target}, {"room", f.is_room}, {"x", f.position.x}, {"y", f.position.y}, {"by", f.by}});
-    h["found"] = found;
-    h["steps"] = agent_->steps();
+    const auto st = onboard::SavedAgentState::of(*agent_);
+    const json saved = st.history_json();  // items() of a named object, not of a temporary
+    for (const auto& [k, v] : saved.items()) h[k] = v;
+    if (auto r = store.save_map(st.map_bytes()); !r) spdlog::error("{}", r.message);
+    spdlog::info("{}: saved {}", cfg_.name, st.summary());
   }
-  if (auto st = store.save_history(h); !st) spdlog::error("{}", st.message);
-  if (agent_) {
-    const auto& g = agent_->map();
-    std::vector<uint8_t> cells(static_cast<size_t>(g.width()) * g.height());
-    for (int y = 0; y < g.height(); ++y)
-      for (int x = 0; x < g.width(); ++x) cells[static_cast<size_t>(y) * g.width() + x] = static_cast<uint8_t>(g.at({x, y}));
-    if (auto st = store.save_map(cells); !st) spdlog::error("{}", st.message);
-  }
+  if (auto r = store.save_history(h); !r) spdlog::error("{}", r.message);
 }
 
 json RobotDaemon::status_json(bool final) const {
@@ -363,7 +389,24 @@ json RobotDaemon::status_json(bool final) const {
   for (size_t i = 0; i < onboard::kTeamTopicCount; ++i)
     topics[onboard::topic_name(static_cast<onboard::TeamTopic>(i))] = dds_->dds_stats().by_topic[i].bytes_sent;
   j["bytes_sent_by_topic"] = topics;
+  if (auth_) {
+    const auto& a = auth_->auth_stats();
+    j["auth"] = {{"accepted", a.accepted},   {"rejected", a.rejected()},   {"unsigned", a.unsigned_messages},
+                 {"malformed", a.malformed}, {"bad_mac", a.bad_mac},       {"wrong_sender", a.wrong_sender},
+                 {"replayed", a.replayed},   {"stale", a.stale}};
+  }
   return j;
+}
+
+void RobotDaemon::log_rejections() {
+  if (!auth_) return;
+  const auto& a = auth_->auth_stats();
+  if (a.rejected() == rejections_logged_) return;
+  spdlog::warn("{}: AUTH rejected {} team message(s) (rejected={} unsigned={} malformed={} bad_mac={} wrong_sender={} "
+               "replayed={} stale={}; last: {})",
+               cfg_.name, a.rejected() - rejections_logged_, a.rejected(), a.unsigned_messages, a.malformed, a.bad_mac,
+               a.wrong_sender, a.replayed, a.stale, a.last_rejection);
+  rejections_logged_ = a.rejected();
 }
 
 std::string RobotDaemon::status_line() const {

@@ -15,10 +15,13 @@
 #include <nlohmann/json.hpp>
 
 #include "drivers/arm/can_actuators.hpp"
+#include "drivers/can/realtime_clock.hpp"
 #include "drivers/can/steady_clock.hpp"
 #include "onboard/agent/agent.hpp"
 #include "onboard/daemon/daemon_shell.hpp"
 #include "onboard/daemon/robot_config.hpp"
+#include "onboard/daemon/saved_agent_state.hpp"
+#include "onboard/team/authenticated_team_link.hpp"
 #include "onboard/team/dds_team_link.hpp"
 #include "sim_hal/server/remote_robot.hpp"
 #include "tools/dvlcd/operator_team_link.hpp"
@@ -45,8 +48,12 @@ class RobotDaemon {
   void quick_stop();
   void tell_team(const std::string& reason);
   void save_state(onboard::StateStore& store);
+  void restore_state(const std::optional<nlohmann::json>& history, const std::optional<std::vector<uint8_t>>& map);
+  void apply_saved_state();  // into the agent just built
   void on_event(const onboard::AgentEvent& e);
   void poll_teammates();
+  void log_rejections();  // authenticated team link: what it rejected since the last call
+  onboard::TeamLink& team_link() { return auth_ ? static_cast<onboard::TeamLink&>(*auth_) : *link_; }
   nlohmann::json status_json(bool final) const;
   std::string status_line() const;
 
@@ -64,12 +71,21 @@ class RobotDaemon {
   std::unique_ptr<onboard::Reasoner> reasoner_;
   std::unique_ptr<onboard::DdsTeamLink> dds_;
   std::unique_ptr<OperatorTeamLink> link_;
+  // With a fleet key (team.fleet_key_file): every teammate's message sealed
+  // and checked (onboard/team/authenticated_team_link.hpp) on a clock the
+  // fleet shares: the world's sim clock (hal: sim), the system clock (hal:
+  // hardware, NTP-synchronised; skew + latency well below AuthOptions::max_age).
+  // The operator's mission (ids 98/99) passes outside it.
+  drivers::RealtimeClock realtime_;
+  std::unique_ptr<onboard::AuthenticatedTeamLink> auth_;
+  uint64_t rejections_logged_ = 0;
   std::unique_ptr<onboard::Agent> agent_;
   std::string reasoner_name_;
   std::optional<std::string> pending_mission_;
   hal::Time next_cycle_{0}, next_status_{0}, next_hello_{0};
   bool stopped_ = false, final_sent_ = false;
   nlohmann::json restored_ = nlohmann::json::object();
+  std::optional<onboard::SavedAgentState> saved_;  // until the agent exists
   std::string hello_;
   std::chrono::steady_clock::time_point started_wall_{}, last_tick_wall_{}, next_hello_wall_{};
   bool silence_logged_ = false, timeout_logged_ = false;

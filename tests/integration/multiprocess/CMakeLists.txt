@@ -24,3 +24,17 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY
 
 # The simulator link's codecs and remote actuators (pure, no DDS).
 dvlc_test(NAME test_sim_wire SOURCES test_sim_wire.cpp DEPS dvlc_sim_server LABELS unit)
+
+# dvlcd's SIGTERM/SIGINT and restart against a real dvlc-world (drive trace),
+# and `dvlc status --once` on a small running team. Domains 50..55.
+foreach(_t test_daemon_signals test_dvlc_status)
+  dvlc_test(NAME ${_t}
+    SOURCES ${_t}.cpp
+            ${PROJECT_SOURCE_DIR}/tools/dvlc/launch_plan.cpp
+            ${PROJECT_SOURCE_DIR}/tools/dvlc/process_group.cpp
+            ${PROJECT_SOURCE_DIR}/tools/dvlc/operator_link.cpp
+    DEPS dvlc_runner dvlc_onboard_daemon dvlc_onboard_team dvlc_drivers_can fmt::fmt
+    LABELS "integration;multiprocess" TIMEOUT 400)
+  target_compile_definitions(${_t} PRIVATE DVLC_BIN_DIR="$<TARGET_FILE_DIR:dvlc>" DVLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${_t} dvlc dvlcd dvlc-world)
+endforeach()
