@@ -57,7 +57,18 @@ MinimapReading read_minimap(const hal::Image& img) {
   if (!valid_image(img)) return out;
   const size_t n = static_cast<size_t>(img.width) * img.height;
   std::vector<int8_t> labels(n);
-  for (size_t i = 0; i < n; ++i) labels[i] = minimap_label(pixel(img, i));
+  // Runs of one colour are the rule (walls, explored and unknown space): the
+  // label of the previous pixel is reused when the colour repeats.
+  hal::Rgb last{255, 255, 255};
+  int8_t last_label = minimap_label(last);
+  for (size_t i = 0; i < n; ++i) {
+    const hal::Rgb c = pixel(img, i);
+    if (!(c == last)) {
+      last = c;
+      last_label = minimap_label(c);
+    }
+    labels[i] = last_label;
+  }
   // Digits over a square and crosses over a circle leave gaps of a few pixels.
   const auto comps = label_components(labels, img.width, img.height, kBlobMaxGap, kMinimapMinPixels);
 
@@ -114,13 +125,21 @@ std::vector<float> pixel_distances(const hal::Image& img, int u0, int v0) {
   constexpr uint8_t kPassable = 1, kSettled = 2;
   const int pw = w + 2;
   std::vector<uint8_t> flags(static_cast<size_t>(pw) * (h + 2), 0);
+  const auto passable = [](hal::Rgb c) {
+    return c == minimap::kExplored || near(c, minimap::kExplored, kMinimapTolerance) || minimap_label(c) >= 0;
+  };
+  hal::Rgb last{255, 255, 255};  // runs of one colour: the previous pixel's answer is reused
+  bool last_pass = passable(last);
   for (int v = 0; v < h; ++v) {
     const uint8_t* row = img.at(0, v);
     uint8_t* frow = flags.data() + static_cast<size_t>(v + 1) * pw + 1;
     for (int u = 0; u < w; ++u) {
       const hal::Rgb c{row[3 * u], row[3 * u + 1], row[3 * u + 2]};
-      const bool pass = c == minimap::kExplored || near(c, minimap::kExplored, kMinimapTolerance) || minimap_label(c) >= 0;
-      frow[u] = pass ? kPassable : 0;
+      if (!(c == last)) {
+        last = c;
+        last_pass = passable(c);
+      }
+      frow[u] = last_pass ? kPassable : 0;
     }
   }
   std::fill(dist.begin(), dist.end(), INFINITY);
