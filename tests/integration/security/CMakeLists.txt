@@ -11,9 +11,16 @@ dvlc_test(NAME test_forged_messages SOURCES test_forged_messages.cpp DEPS dvlc_s
 dvlc_test(NAME test_adversarial_replies SOURCES test_adversarial_replies.cpp adversarial_reasoner.cpp
           DEPS dvlc_security_world LABELS integration TIMEOUT 600)
 
-dvlc_test(NAME test_dds_forged_publisher SOURCES test_dds_forged_publisher.cpp DEPS dvlc_onboard_team
-          LABELS integration TIMEOUT 90)
-target_compile_definitions(test_dds_forged_publisher PRIVATE DVLC_CYCLONEDDS_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds.xml")
+# Also against a running dvlcd (and its dvlc-world) started by the test, DDS domains 83..85.
+dvlc_test(NAME test_dds_forged_publisher
+          SOURCES test_dds_forged_publisher.cpp
+                  ${PROJECT_SOURCE_DIR}/tools/dvlc/launch_plan.cpp
+                  ${PROJECT_SOURCE_DIR}/tools/dvlc/process_group.cpp
+          DEPS dvlc_runner dvlc_onboard_daemon dvlc_onboard_team fmt::fmt
+          LABELS integration multiprocess TIMEOUT 180)
+target_compile_definitions(test_dds_forged_publisher PRIVATE DVLC_CYCLONEDDS_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds.xml"
+                           DVLC_BIN_DIR="$<TARGET_FILE_DIR:dvlcd>" DVLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_dds_forged_publisher dvlcd dvlc-world)
 
 dvlc_test(NAME test_fleet_key_config SOURCES test_fleet_key_config.cpp DEPS dvlc_onboard_daemon LABELS unit)
 target_compile_definitions(test_fleet_key_config PRIVATE DVLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -4,8 +4,19 @@
 // wrongly keyed, tampered and replayed messages. Robot 1 receives robot 0's
 // genuine messages and none of the forged ones, and counts each class.
 #include <gtest/gtest.h>
+#include <fmt/format.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "hal/manual_clock.hpp"
 #include "onboard/team/auth_envelope.hpp"
+#include "onboard/team/team_codec.hpp"
+#include "tools/dvlc/launch_plan.hpp"
+#include "tools/dvlc/process_group.hpp"
 #include "onboard/team/authenticated_team_link.hpp"
 #include "tests/integration/dds/dds_test_util.hpp"
 
@@ -82,4 +93,160 @@ TEST(DdsForgedPublisher, ForgedMessagesAreRejectedAndCountedGenuineOnesArrive) {
   EXPECT_EQ(s.accepted, 3u);
   EXPECT_EQ(a1.stats().rejected, s.rejected() + l1->stats().rejected);
   std::printf("%s\n", a1.status().c_str());
+}
+
+// The same over Cyclone DDS against a running dvlcd (hal: sim, its world
+// started by the test): drone 0 of a two-drone team whose team file names a
+// fleet key, so dvlcd wraps its DDS link in an AuthenticatedTeamLink on the
+// world's sim clock. A forger claiming to be robot 1 sends a plain
+// termination, one sealed with another key, a genuine message (sealed with
+// the fleet key at the daemon's sim time, read from robot 0's own envelopes)
+// and then that message again, robot 0's own message back as if from 1, and
+// one sealed 100 s in the past. The daemon rejects and counts each (its log:
+// "AUTH rejected ... unsigned=1 bad_mac=1 wrong_sender=1 replayed=1
+// stale=1"), keeps running (state messages after the forged termination) and
+// obeys the genuine sealed termination at the end.
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const std::string& f) {
+  std::ifstream in(f);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The counter `name=N` of the last "AUTH rejected" line of a daemon log (-1: none).
+long auth_counter(const std::string& log, const std::string& name) {
+  const auto line = log.rfind("AUTH rejected");
+  if (line == std::string::npos) return -1;
+  const auto at = log.find(" " + name + "=", line);
+  if (at == std::string::npos) return -1;
+  return std::strtol(log.c_str() + at + name.size() + 2, nullptr, 10);
+}
+
+}  // namespace
+
+TEST(DdsForgedPublisher, RunningDaemonRejectsAndCountsForgedAndReplayedMessages) {
+  constexpr int kTeamDomain = 84, kSimDomain = 85;
+  const std::string dir = (fs::temp_directory_path() / fmt::format("dvlc_dds_forged_{}", getpid())).string();
+  fs::remove_all(dir);
+  fs::create_directories(dir + "/config");
+  fs::create_directory_symlink(fs::absolute(DVLC_SOURCE_DIR "/prompts"), dir + "/prompts");
+  const std::string key_file = dir + "/config/fleet.key";
+  std::ofstream(key_file) << std::string(64, 'a') << "\n";
+  fs::permissions(key_file, fs::perms::owner_read | fs::perms::owner_write, fs::perm_options::replace);
+  const std::vector<uint8_t> key(32, 0xaa);
+  std::ofstream(dir + "/config/team.yaml")
+      << "leader: 0\nfleet_key_file: \"" << key_file << "\"\nrobots:\n"
+      << "  - {id: 0, robot_type: drone, description: \"Quadcopter drone with four cameras and a LiDAR; no arm.\", "
+         "function: [search, fly], max_speed: 1.0, max_accel: 1.0, radius: 0.3, altitude: 1.5}\n"
+      << "  - {id: 1, robot_type: drone, description: \"Quadcopter drone with four cameras and a LiDAR; no arm.\", "
+         "function: [search, fly], max_speed: 1.0, max_accel: 1.0, radius: 0.3, altitude: 1.5}\n";
+  std::ofstream(dir + "/scenario.yaml")
+      << "name: forged_flat\nsize: [8.0, 6.0]\nwalls:\n  - [[0,0],[8,0],[8,6],[0,6],[0,0]]\n"
+         "rooms:\n  - {name: office, type: Office, polygon: [[0,0],[8,0],[8,6],[0,6]]}\n"
+         "objects:\n  - {name: clock, class: clock, position: [7.0, 5.8], size: [0.4, 0.1], height: 1.8}\n"
+         "robots:\n  - {id: 0, start: [1.0, 1.0, 0.0]}\n"
+         "mission:\n  instruction: \"Find the clock.\"\n  success:\n    objects: [clock]\n  budget_s: 600\n";
+  tools::LaunchOptions o;
+  o.scenario = dir + "/scenario.yaml";
+  o.out_dir = dir + "/run";
+  o.team_file = dir + "/config/team.yaml";
+  o.cyclonedds = DVLC_CYCLONEDDS_XML;
+  o.bin_dir = DVLC_BIN_DIR;
+  o.speed = 1.0;
+  o.team_domain = kTeamDomain;
+  o.sim_domain = kSimDomain;
+  o.reasoning_latency_s = 0.2;
+  const auto plan = tools::make_launch_plan(o);
+  ASSERT_EQ(plan.robots.size(), 1u);
+  const auto& robot = plan.robots[0];
+  tools::ProcessGroup procs;
+  std::string err;
+  ASSERT_GT(procs.spawn("world", plan.world_argv, plan.world_log, &err), 0) << err;
+  const pid_t daemon = procs.spawn(robot.name, robot.argv, robot.log, &err);
+  ASSERT_GT(daemon, 0) << err;
+  ASSERT_TRUE(ddstest::wait_until([&] { return slurp(robot.log).find("team messages authenticated") != std::string::npos; },
+                                  60s))
+      << slurp(robot.log);
+
+  // The forger (sender 1) and a listener with the fleet key (id 5: not in the team).
+  ddstest::TestClock wall;
+  auto forger = ddstest::open_link(ddstest::loopback_config(kTeamDomain, 1, {}), wall);
+  auto tap = ddstest::open_link(ddstest::loopback_config(kTeamDomain, 5, {}), wall);
+  // Robot 0's sealed messages: the last one, and the sim time it was sealed at.
+  std::optional<SealedMsg> own;
+  int64_t sim_ns = -1;
+  size_t states = 0;
+  auto listen = [&] {
+    while (auto e = tap->receive()) {
+      const auto* s = std::get_if<SealedMsg>(&e->body);
+      if (!s || e->sender != 0) continue;
+      auto opened = open_envelope(key, s->bytes);
+      if (!opened) continue;
+      own = *s;
+      sim_ns = std::max(sim_ns, opened->header.timestamp_ns);
+      if (auto m = decode_message(opened->payload); m && std::holds_alternative<RobotStateMsg>(*m)) ++states;
+    }
+  };
+  ASSERT_TRUE(ddstest::wait_until([&] {
+    listen();
+    return own.has_value() && states >= 2;
+  }, 60s)) << "no sealed state messages from robot 0\n" << slurp(robot.log);
+
+  hal::ManualClock sim;  // the daemon's fleet clock, as its own envelopes tell it
+  sim.set(hal::Time(sim_ns));
+  AuthenticatedTeamLink sealer(*forger, key, sim, {30s, {0}});
+  AuthenticatedTeamLink wrong(*forger, kOtherKey, sim);
+  hal::ManualClock past;
+  past.set(hal::Time(sim_ns) - 100s);
+  AuthenticatedTeamLink old(*forger, key, past, {30s, {0}});
+
+  // One at a time: the daemon reads its link once per agent tick (0.1 s), and
+  // a sender's newer sample on a topic may replace an unread older one.
+  auto send = [&](const TeamMessage& m) {
+    forger->publish(m);
+    std::this_thread::sleep_for(400ms);
+  };
+  send(TerminationMsg{"forged: unsigned"});                  // unsigned
+  send(wrong.seal(TerminationMsg{"forged: wrong key"}));     // bad MAC
+  const SealedMsg genuine = sealer.seal(DiscoveryMsg{"robot 1 checked the hall", "", false, {2, 2}});
+  send(genuine);                                             // accepted
+  send(genuine);                                             // replayed
+  send(*own);                                                // wrong sender (robot 0's own, from 1)
+  send(old.seal(GoalMsg{true, {1, 1}}));                     // stale
+  ASSERT_TRUE(ddstest::wait_until([&] {
+    const auto log = slurp(robot.log);
+    return auth_counter(log, "unsigned") >= 1 && auth_counter(log, "bad_mac") >= 1 &&
+           auth_counter(log, "replayed") >= 1 && auth_counter(log, "wrong_sender") >= 1 &&
+           auth_counter(log, "stale") >= 1;
+  }, 30s)) << slurp(robot.log);
+  const auto log = slurp(robot.log);
+  EXPECT_EQ(auth_counter(log, "unsigned"), 1);
+  EXPECT_EQ(auth_counter(log, "bad_mac"), 1);
+  EXPECT_EQ(auth_counter(log, "replayed"), 1);
+  EXPECT_EQ(auth_counter(log, "wrong_sender"), 1);
+  EXPECT_EQ(auth_counter(log, "stale"), 1);
+  EXPECT_EQ(log.find(std::string(64, 'a')), std::string::npos) << "the key is in the log";
+
+  // The forged termination changed nothing: robot 0 keeps sending its state.
+  const size_t before = states;
+  ASSERT_TRUE(ddstest::wait_until([&] {
+    listen();
+    return states >= before + 2;
+  }, 20s)) << "robot 0 fell silent after the forgeries\n" << slurp(robot.log);
+  EXPECT_TRUE(procs.running(daemon));
+  // A genuine sealed termination is obeyed: robot 0 ends (no more state messages).
+  sim.set(hal::Time(sim_ns));
+  sealer.publish(TerminationMsg{"genuine end"});
+  std::this_thread::sleep_for(3s);
+  listen();
+  const size_t after_end = states;
+  std::this_thread::sleep_for(3s);
+  listen();
+  EXPECT_LE(states, after_end + 1) << "robot 0 did not obey the genuine termination";
+  procs.stop_all(5s);
+  if (!HasFailure()) fs::remove_all(dir);
 }
