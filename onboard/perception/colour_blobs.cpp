@@ -1,6 +1,9 @@
 // Blobs of reserved colours in a camera image, and the closed-door check.
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "onboard/perception/image_analysis.hpp"
@@ -89,13 +92,11 @@ bool valid_image(const hal::Image& img) {
          img.rgb.size() >= static_cast<size_t>(img.width) * img.height * 3;
 }
 
-}  // namespace
-
-std::vector<ColourBlob> find_colour_blobs(const hal::Image& img, int min_pixels, int tolerance) {
+// All blobs of an image (min_pixels 1), largest first.
+std::vector<ColourBlob> all_blobs(const hal::Image& img, int tolerance) {
   std::vector<ColourBlob> blobs;
-  if (!valid_image(img)) return blobs;
   const auto labels = label_pixels(img, tolerance);
-  const auto comps = label_components(labels, img.width, img.height, kBlobMaxGap, std::max(1, min_pixels));
+  const auto comps = label_components(labels, img.width, img.height, kBlobMaxGap, 1);
   const auto& pal = palette();
   for (const auto& c : comps) {
     const auto& e = pal[static_cast<size_t>(c.label)];
@@ -106,6 +107,66 @@ std::vector<ColourBlob> find_colour_blobs(const hal::Image& img, int min_pixels,
     if (a.box.y_min != b.box.y_min) return a.box.y_min < b.box.y_min;
     return a.box.x_min < b.box.x_min;
   });
+  return blobs;
+}
+
+uint64_t pixel_hash(const std::vector<uint8_t>& rgb) {
+  uint64_t h = 0x9e3779b97f4a7c15ull ^ rgb.size();
+  size_t i = 0;
+  for (; i + 8 <= rgb.size(); i += 8) {
+    uint64_t w;
+    std::memcpy(&w, rgb.data() + i, 8);
+    h = (h ^ w) * 0x100000001b3ull;
+    h ^= h >> 29;
+  }
+  for (; i < rgb.size(); ++i) h = (h ^ rgb[i]) * 0x100000001b3ull;
+  return h;
+}
+
+// One camera image reaches several prompts of a perception round
+// (verification, the blocked-door check, the task summary, scene text): the
+// blob lists of the last few images are kept per thread and reused when the
+// pixels are the same (compared in full, the hash only picks the entry).
+struct BlobCacheEntry {
+  bool used = false;
+  int width = 0, height = 0, tolerance = 0;
+  uint64_t hash = 0;
+  std::vector<uint8_t> rgb;
+  std::vector<ColourBlob> blobs;
+};
+constexpr size_t kBlobCacheEntries = 8;
+
+const std::vector<ColourBlob>& cached_blobs(const hal::Image& img, int tolerance) {
+  thread_local std::array<BlobCacheEntry, kBlobCacheEntries> cache;
+  thread_local size_t next = 0;
+  const uint64_t h = pixel_hash(img.rgb);
+  for (auto& e : cache)
+    if (e.used && e.hash == h && e.width == img.width && e.height == img.height && e.tolerance == tolerance &&
+        e.rgb == img.rgb)
+      return e.blobs;
+  BlobCacheEntry& e = cache[next];
+  next = (next + 1) % kBlobCacheEntries;
+  e.used = true;
+  e.width = img.width;
+  e.height = img.height;
+  e.tolerance = tolerance;
+  e.hash = h;
+  e.rgb = img.rgb;
+  e.blobs = all_blobs(img, tolerance);
+  return e.blobs;
+}
+
+}  // namespace
+
+// The blobs of at least min_pixels pixels are those of the full list, in the
+// same order (the order is by pixel count, then position; equal keys keep
+// the order of the components).
+std::vector<ColourBlob> find_colour_blobs(const hal::Image& img, int min_pixels, int tolerance) {
+  std::vector<ColourBlob> blobs;
+  if (!valid_image(img)) return blobs;
+  const int keep = std::max(1, min_pixels);
+  for (const auto& b : cached_blobs(img, tolerance))
+    if (b.pixels >= keep) blobs.push_back(b);
   return blobs;
 }
 
