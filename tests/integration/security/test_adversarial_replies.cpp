@@ -2,9 +2,11 @@
 // building (geofence: the east hall only, so the west room, the closed door
 // and everything a hostile box or id points at beyond it are out of bounds):
 //  - no robot's body leaves the geofence (beyond its radius);
-//  - a robot's target is inside the geofence, and a new target only follows a
-//    reply that named an offered id (exploration candidate, explored room) or
-//    a grounding (whose place the LiDAR gives, inside the fence);
+//  - a robot's target is inside the geofence, and a new target only follows,
+//    in the same tick, a reply that named an offered id (exploration
+//    candidate, explored room), an exploration reply that named none (failed
+//    or invalid: the agent then takes the geometric choice among the offered
+//    candidates) or a grounding (whose place the LiDAR gives, inside the fence);
 //  - a body without an arm (the drones) has no arm, never accepts or starts a
 //    door or pick job, never reports a door it opened;
 //  - poses stay finite.
@@ -60,19 +62,20 @@ void check_invariants(SecurityWorld& w, Watch& watch) {
         ++watch.new_targets;
         if (watch.adversary[r.id]) {
           bool justified = false;
-          for (const auto& d : got)
+          std::string replies;
+          for (const auto& d : got) {
             justified |= ((d.type == PromptType::ExplorationSelection || d.type == PromptType::PlaceSelection) &&
                           d.offered_id_chosen) ||
-                         (d.type == PromptType::ExplorationSelection && !d.ok) ||  // geometric fallback
+                         // failed or invalid: the geometric choice among the offered candidates
+                         (d.type == PromptType::ExplorationSelection && !d.offered_id_chosen) ||
                          d.type == PromptType::Grounding;
-          watch.last_target[r.id] = st.target;
-          // Not an assertion yet: a few new targets appear in ticks without such a
-          // reply (a path not traced yet); counted and printed (issue 9, open).
-          if (!justified) {
-            ++watch.unexplained;
-            std::printf("unexplained new target of robot %d (%.2f, %.2f) at t=%.1f\n", r.id, st.target->x,
-                        st.target->y, w.time_s());
+            replies += std::string(" ") + std::string(prompt_type_name(d.type)) + (d.ok ? "" : "(failed)");
           }
+          watch.last_target[r.id] = st.target;
+          if (!justified) ++watch.unexplained;
+          ASSERT_TRUE(justified) << "robot " << r.id << " took a new target (" << st.target->x << ", " << st.target->y
+                                 << ") at t=" << w.time_s() << " after no offered id (replies this tick:" << replies
+                                 << ")";
         }
       }
     }
