@@ -35,17 +35,9 @@ hal::Duration LatencyReasoner::peek_latency(PromptType t) const { return latency
 Ticket LatencyReasoner::submit(ReasonerRequest request) {
   const Ticket t = next_++;
   Pending p;
-  const hal::Duration lat = latency_for(request.type, call_++);
-  p.ready = clock_.now() + lat;
-  if (answerer_) {
-    p.reply = answerer_->answer(request);
-  } else {
-    p.reply.ok = false;
-    p.reply.error = "no answerer";
-  }
-  p.reply.ticket = t;
-  p.reply.type = request.type;
-  p.reply.latency = lat;
+  p.latency = latency_for(request.type, call_++);
+  p.ready = clock_.now() + p.latency;
+  p.request = std::move(request);
   ++stats_.calls;
   pending_.emplace(t, std::move(p));
   return t;
@@ -54,7 +46,17 @@ Ticket LatencyReasoner::submit(ReasonerRequest request) {
 std::optional<ReasonerReply> LatencyReasoner::poll(Ticket ticket) {
   auto it = pending_.find(ticket);
   if (it == pending_.end() || clock_.now() < it->second.ready) return std::nullopt;
-  ReasonerReply r = std::move(it->second.reply);
+  const Pending& p = it->second;
+  ReasonerReply r;
+  if (answerer_) {
+    r = answerer_->answer(p.request);
+  } else {
+    r.ok = false;
+    r.error = "no answerer";
+  }
+  r.ticket = ticket;
+  r.type = p.request.type;
+  r.latency = p.latency;
   pending_.erase(it);
   stats_.latency_total_s += hal::to_seconds(r.latency);
   stats_.prompt_tokens += static_cast<uint64_t>(std::max(0, r.prompt_tokens));

@@ -1,7 +1,10 @@
 #pragma once
 // A Reasoner from an ImmediateAnswerer plus a latency model on an injected
-// clock: the answer is computed at submit, but poll() hands it out only once
-// clock.now() >= submit time + latency. Latency per call = mean (per prompt
+// clock: poll() hands the answer out only once clock.now() >= submit time +
+// latency. The answer is computed then, at the first poll that finds it due
+// (never for a cancelled request), so the caller's submit costs no reasoning
+// compute; the answerer must answer from the request alone (the built-in
+// reasoner does), as the order of answer() calls follows the polls. Latency per call = mean (per prompt
 // type, else the default) x (1 + jitter x u), u uniform in [-1, 1) from a
 // counter-based hash of (seed, call number): deterministic for a seed and
 // the order of calls.
@@ -40,7 +43,8 @@ class LatencyReasoner final : public Reasoner {
   hal::Duration latency_for(PromptType t, uint64_t call) const;
   struct Pending {
     hal::Time ready{0};
-    ReasonerReply reply;
+    hal::Duration latency{0};
+    ReasonerRequest request;  // answered at the first poll once ready
   };
   std::unique_ptr<ImmediateAnswerer> answerer_;
   const hal::Clock& clock_;

@@ -75,6 +75,29 @@ TEST(LatencyReasoner, ReleasesAtTheRightVirtualTime) {
   EXPECT_NEAR(r.stats().latency_total_s, 2.0, 1e-9);
 }
 
+TEST(LatencyReasoner, AnswersWhenDueAndNeverWhenCancelled) {
+  ManualClock clock;
+  std::vector<ReasonerRequest> seen;
+  LatencyReasoner r(std::make_unique<Scripted>(std::deque<Scripted::Step>{{true, Json{{"explore_area_id", 3}}},
+                                                                          {true, Json{{"explore_area_id", 4}}}},
+                                               &seen),
+                    clock, fixed(1.0));
+  const Ticket a = r.submit(exploration_request());
+  const Ticket b = r.submit(exploration_request());
+  EXPECT_TRUE(seen.empty()) << "submit costs no reasoning";
+  r.cancel(a);
+  clock.advance(from_seconds(1.0));
+  EXPECT_FALSE(r.poll(a).has_value());
+  auto reply = r.poll(b);
+  ASSERT_TRUE(reply.has_value());
+  ASSERT_EQ(seen.size(), 1u) << "the cancelled request was never answered";
+  EXPECT_EQ(reply->reply["explore_area_id"], 3);
+  EXPECT_EQ(reply->ticket, b);
+  EXPECT_EQ(reply->type, PromptType::ExplorationSelection);
+  EXPECT_NEAR(dvlc::hal::to_seconds(reply->latency), 1.0, 1e-9);
+  EXPECT_EQ(r.stats().calls, 2u);
+}
+
 TEST(LatencyReasoner, PerTypeMeanJitterAndCancel) {
   ManualClock clock;
   LatencyModel m;
@@ -116,12 +139,14 @@ TEST(ValidatingReasoner, RetriesOnceWithTheErrorThenAccepts) {
   const Ticket t = v.submit(exploration_request());
   clock.advance(from_seconds(1.0));
   EXPECT_FALSE(v.poll(t).has_value()) << "the bad reply was resubmitted";
+  clock.advance(from_seconds(1.0));
+  auto r = v.poll(t);
+  // (The latency reasoner answers a request when it is due, so the retry is
+  // seen by the answerer at this second poll.)
   ASSERT_EQ(seen.size(), 2u);
   ASSERT_TRUE(seen[1].user.contains("previous_reply_error"));
   EXPECT_NE(seen[1].user["previous_reply_error"].get<std::string>().find("candidate_ids"), std::string::npos);
   EXPECT_FALSE(seen[0].user.contains("previous_reply_error"));
-  clock.advance(from_seconds(1.0));
-  auto r = v.poll(t);
   ASSERT_TRUE(r.has_value());
   EXPECT_EQ(r->reply["explore_area_id"], 4);
   EXPECT_EQ(r->retries, 1);
