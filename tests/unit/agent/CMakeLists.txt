@@ -4,3 +4,9 @@ dvlc_test(NAME test_agent_loop
   DEPS dvlc_onboard_agent dvlc_sim_hal
   LABELS unit
   TIMEOUT 120)
+# What one decision cycle's compute sample is made of (report.json decision_cycle_ms).
+dvlc_test(NAME test_decision_cycle_meter
+  SOURCES test_decision_cycle_meter.cpp
+  DEPS dvlc_onboard_agent
+  LABELS unit
+  TIMEOUT 60)
