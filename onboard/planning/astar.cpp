@@ -42,20 +42,28 @@ void inflate_grid(const GridMap& map, double radius, bool unknown_is_free, std::
              : cells[i] == Cell::Unknown                        ? kUnknown
                                                                 : kFree;
   // Stamp the disc of cell offsets within the radius around every occupied
-  // cell (centre to centre).
+  // cell (centre to centre). Each row of the disc is one run of cells,
+  // |dx| <= half[dy], so a stamp is one fill per row (the centre is blocked
+  // already).
   const int r = static_cast<int>(std::floor(radius / map.resolution() + 1e-9));
   const double r2 = (radius / map.resolution()) * (radius / map.resolution()) + 1e-9;
-  std::vector<std::pair<int, int>> disc;
+  std::vector<int> half(static_cast<size_t>(2 * r + 1), -1);  // per dy + r: largest |dx| inside, -1 none
+  bool any = false;
   for (int dy = -r; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx)
-      if ((dx || dy) && double(dx) * dx + double(dy) * dy <= r2) disc.emplace_back(dx, dy);
-  if (disc.empty()) return;
+    for (int dx = 0; dx <= r; ++dx)
+      if ((dx || dy) && double(dx) * dx + double(dy) * dy <= r2) {
+        half[static_cast<size_t>(dy + r)] = dx;
+        any = true;
+      }
+  if (!any) return;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       if (cells[static_cast<size_t>(y) * w + x] != Cell::Occupied) continue;
-      for (const auto& [dx, dy] : disc) {
-        const int nx = x + dx, ny = y + dy;
-        if (nx >= 0 && ny >= 0 && nx < w && ny < h) out[static_cast<size_t>(ny) * w + nx] = kBlocked;
+      for (int dy = -r; dy <= r; ++dy) {
+        const int ny = y + dy, hw = half[static_cast<size_t>(dy + r)];
+        if (ny < 0 || ny >= h || hw < 0) continue;
+        const int x0 = std::max(0, x - hw), x1 = std::min(w - 1, x + hw);
+        if (x0 <= x1) std::fill_n(out.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(ny) * w + x0), x1 - x0 + 1, kBlocked);
       }
     }
 }
