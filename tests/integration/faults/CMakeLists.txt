@@ -14,11 +14,11 @@ if(TARGET dvlc_runner)
   dvlc_test(NAME test_actuator_faults
     SOURCES test_actuator_faults.cpp
     DEPS dvlc_runner dvlc_security_world
-    LABELS integration failsafe
+    LABELS "integration;failsafe"
     TIMEOUT 240)
 endif()
 dvlc_test(NAME test_lidar_dropout
   SOURCES test_lidar_dropout.cpp
   DEPS dvlc_security_world
-  LABELS integration failsafe
+  LABELS "integration;failsafe"
   TIMEOUT 180)
