@@ -135,16 +135,20 @@ struct SmallTeam {
          "open_door, pick_up, place], max_speed: 0.8, max_accel: 1.0, radius: 0.35, altitude: 0.0}\n";
     return y;
   }
-  // Two rooms joined by an open door; the target is in the far one.
+  // Three rooms in a row joined by open doors; the target is in the far one.
   static std::string scenario_yaml(bool with_drone, const std::string& instruction, double budget_s) {
     std::string y =
-        "name: lifecycle_flat\nsize: [10.0, 6.0]\n"
-        "walls:\n  - [[0,0],[10,0],[10,6],[0,6],[0,0]]\n  - [[5,0],[5,2.5]]\n  - [[5,3.5],[5,6]]\n"
-        "doors:\n  - {id: middle_door, segment: [[5,2.5],[5,3.5]], state: open}\n"
+        "name: lifecycle_flat\nsize: [15.0, 6.0]\n"
+        "walls:\n  - [[0,0],[15,0],[15,6],[0,6],[0,0]]\n  - [[5,0],[5,2.5]]\n  - [[5,3.5],[5,6]]\n"
+        "  - [[10,0],[10,3.5]]\n  - [[10,4.5],[10,6]]\n"
+        "doors:\n  - {id: first_door, segment: [[5,2.5],[5,3.5]], state: open}\n"
+        "  - {id: second_door, segment: [[10,3.5],[10,4.5]], state: open}\n"
         "rooms:\n  - {name: kitchen, type: Kitchen, polygon: [[0,0],[5,0],[5,6],[0,6]]}\n"
-        "  - {name: office, type: Office, polygon: [[5,0],[10,0],[10,6],[5,6]]}\n"
+        "  - {name: living_room, type: Living Room, polygon: [[5,0],[10,0],[10,6],[5,6]]}\n"
+        "  - {name: office, type: Office, polygon: [[10,0],[15,0],[15,6],[10,6]]}\n"
         "objects:\n  - {name: table, class: table, position: [2.0, 4.5], size: [1.2, 0.7], height: 0.75}\n"
-        "  - {name: clock, class: clock, position: [9.0, 5.85], size: [0.4, 0.1], height: 1.8}\n"
+        "  - {name: sofa, class: sofa, position: [7.5, 1.0], size: [2.0, 0.9], height: 0.9}\n"
+        "  - {name: clock, class: clock, position: [14.85, 1.0], size: [0.1, 0.4], height: 1.8}\n"
         "robots:\n";
     if (with_drone) y += "  - {id: 0, start: [1.5, 1.0, 0.0]}\n";
     y += "  - {id: 2, start: [1.0, 1.5, 0.0]}\n";

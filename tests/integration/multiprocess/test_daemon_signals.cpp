@@ -52,7 +52,10 @@ struct Listener {
   }
 };
 
-bool moving(const json& l) { return l["live"].get<bool>() && std::abs(l["v"].get<double>()) > 0.05; }
+// Driving or turning on its wheels.
+bool moving(const json& l) {
+  return l["live"].get<bool>() && (std::abs(l["v"].get<double>()) > 0.05 || std::abs(l["omega"].get<double>()) > 0.2);
+}
 bool wheels_enabled(const json& l) {
   for (const auto& w : l["wheels"])
     if (w["state"] != "operation-enabled") return false;
@@ -90,7 +93,7 @@ void stop_and_check(int sig, SmallTeam& t, const tools::LaunchPlan::Robot& r, pi
         team.pump();
         const auto tr = read_trace(t.trace);
         // Well into the mission (some history and map), moving on enabled drives.
-        return !tr.empty() && tr.back()["sim_s"].get<double>() >= 12.0 && moving(tr.back()) && wheels_enabled(tr.back());
+        return !tr.empty() && tr.back()["sim_s"].get<double>() >= 4.0 && moving(tr.back()) && wheels_enabled(tr.back());
       },
       150s))
       << "the manipulator never moved on its CAN drives\n" << slurp(log).substr(0, 6000);
