@@ -13,7 +13,9 @@
 // deltas. Only cycles that offer candidates count (as in the agent); when the
 // house is explored the flight starts again from the scenario's starts.
 // Times are the thread's CPU time (one core; the machine may be shared) and
-// the wall time is printed alongside. Prints p50 and p99 (target: p99 <
+// the wall time is printed alongside. The allocator is set up as `dvlc run`
+// sets it (tools/runner/allocator_tuning.hpp): large buffers are reused from
+// the heap instead of faulting in fresh pages. Prints p50 and p99 (target: p99 <
 // 10 ms) and each part's.
 #include <benchmark/benchmark.h>
 
@@ -34,6 +36,7 @@
 #include "sim_hal/sensors/lidar_sim.hpp"
 #include "sim_hal/world/scenario_loader.hpp"
 #include "sim_hal/world/world.hpp"
+#include "tools/runner/allocator_tuning.hpp"
 
 namespace dvlc {
 namespace {
@@ -184,6 +187,7 @@ double pct(std::vector<double> v, double q) {
 
 void BM_DecisionCycleHome(benchmark::State& st) {
   cv::setNumThreads(1);  // one core
+  tools::tune_allocator_for_missions();  // the allocator of `dvlc run`
   const auto path = sim::resolve_scenario("home");
   if (!path) throw std::runtime_error("scenario home not found (run from the source tree)");
   auto lr = sim::load_scenario_file(*path);
