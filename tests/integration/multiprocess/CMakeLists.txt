@@ -38,3 +38,11 @@ foreach(_t test_daemon_signals test_dvlc_status)
   target_compile_definitions(${_t} PRIVATE DVLC_BIN_DIR="$<TARGET_FILE_DIR:dvlc>" DVLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${_t} dvlc dvlcd dvlc-world)
 endforeach()
+# Two labels do not survive gtest_discover_tests' PROPERTIES here (the second
+# label and the TIMEOUT are lost): set them after discovery, as above.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/daemon_labels.cmake
+     "set_tests_properties(DaemonSignals.SigtermStopsWheelsTellsTeamAndStateIsRestored\n"
+     "  DaemonSignals.SigintStopsWheelsTellsTeamAndStateIsRestored\n"
+     "  DvlcStatus.OnceShowsARowPerRobotWithModeAndRecentMessage\n"
+     "  PROPERTIES LABELS \"integration;multiprocess\" TIMEOUT 400)\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/daemon_labels.cmake)
