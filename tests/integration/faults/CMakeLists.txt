@@ -22,3 +22,13 @@ dvlc_test(NAME test_lidar_dropout
   DEPS dvlc_security_world
   LABELS "integration;failsafe"
   TIMEOUT 180)
+# dvlc_test's second label does not reach the discovered tests (it is read as
+# a property name): the labels and timeouts set again, as in multiprocess/.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/failsafe_labels.cmake
+     "set_tests_properties(ActuatorFaults.BusOffStopsTheManipulatorReleasesItsJobAndItRejoinsAfterRecovery\n"
+     "  ActuatorFaults.DriveFaultMidMotionStopsEverythingAndTheJobIsGivenBack\n"
+     "  PROPERTIES LABELS \"integration;failsafe\" TIMEOUT 240)\n"
+     "set_tests_properties(LidarDropout.SilentLidarHoldsTheRobotAndNothingEntersTheMap\n"
+     "  LidarDropout.EmptyRepeatedAndLateSweepsAreNotFused\n"
+     "  PROPERTIES LABELS \"integration;failsafe\" TIMEOUT 180)\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/failsafe_labels.cmake)

@@ -21,6 +21,11 @@ dvlc_test(NAME test_dds_forged_publisher
 target_compile_definitions(test_dds_forged_publisher PRIVATE DVLC_CYCLONEDDS_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds.xml"
                            DVLC_BIN_DIR="$<TARGET_FILE_DIR:dvlcd>" DVLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_dds_forged_publisher dvlcd dvlc-world)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/dds_forged_labels.cmake
+     "set_tests_properties(DdsForgedPublisher.ForgedMessagesAreRejectedAndCountedGenuineOnesArrive\n"
+     "  DdsForgedPublisher.RunningDaemonRejectsAndCountsForgedAndReplayedMessages\n"
+     "  PROPERTIES LABELS \"integration;multiprocess\" TIMEOUT 180)\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/dds_forged_labels.cmake)
 
 dvlc_test(NAME test_fleet_key_config SOURCES test_fleet_key_config.cpp DEPS dvlc_onboard_daemon LABELS unit)
 target_compile_definitions(test_fleet_key_config PRIVATE DVLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
