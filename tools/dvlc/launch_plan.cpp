@@ -84,6 +84,9 @@ LaunchPlan make_launch_plan(const LaunchOptions& o) {
 
   std::vector<std::string> configs = o.robot_configs;
   if (configs.empty()) {
+    // A launch is a new mission: no history or map from an earlier run in
+    // this folder (a daemon restarted within the run still finds its own).
+    fs::remove_all(out / "state");
     for (const auto& start : p.scenario.robots) {
       const auto* m = team.find(start.id);
       if (!m) throw std::runtime_error(fmt::format("scenario robot {} is not in the team file {}", start.id, team_file));
