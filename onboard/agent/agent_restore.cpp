@@ -9,7 +9,8 @@ bool Agent::restore(const TaskHistory& history, const std::vector<Cell>& cells, 
   std::vector<std::pair<uint32_t, Cell>> known;
   for (size_t i = 0; i < cells.size(); ++i)
     if (cells[i] != Cell::Unknown) known.emplace_back(static_cast<uint32_t>(i), cells[i]);
-  // As a teammate's cells: own observations overwrite them as the robot sees again.
+  // As a teammate's cells: unknown and free ones give way to own observations;
+  // occupied ones stay (occupied wins in the fusion) until cleared (footprint, an opened door).
   if (!known.empty()) mapper_->fuse(encode_delta(known));
   steps_ = std::max(steps_, steps);
   return true;
