@@ -130,7 +130,9 @@ void Agent::tick() {
   }
   broadcast_periodic();
   if (!immobile()) {
-    perception_tick();
+    // No detections while the last sweep is stale (LiDAR dropout): their
+    // depth would come from it, or from the map alone.
+    if (!scan_watchdog_.stale(now_s())) perception_tick();
     rooms_tick();
     assist_tick();
   }

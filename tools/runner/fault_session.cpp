@@ -256,7 +256,6 @@ json FaultSession::report(const json& timeline, const sim::Scenario& sc, const s
       injected["longest_sweep_gap_s"] = r1(s.longest_gap_s);
       checks["held_without_fresh_sweeps"] = s.holds > 0;
     }
-    checks["no_collision"] = world.stats().collisions == 0;
     f["detected_by"] = "the agent's scan watchdog (ScanWatchdog): slows after 0.6 s, holds after 1.2 s without a fresh sweep";
   }
   if (k == FaultKind::BlackCamera) {

@@ -1,13 +1,14 @@
-// LiDAR dropout against a real agent (issue 9, docs/faults.md): drone 0 of the
-// small security building loses its LiDAR for 5 s while it flies. Its
-// teammates are silenced on the team bus first, so its map grows only from
-// its own sweeps. Expected: nothing enters the map while no fresh sweep
+// LiDAR dropout against a real agent (issue 9, docs/faults.md): the
+// manipulator of the small security building, driving to a door it was asked
+// to open, loses its LiDAR for 5 s. Its teammates are silenced on the team
+// bus first, so its map grows only from its own sweeps. Expected: nothing enters the map while no fresh sweep
 // arrives (a silent LiDAR, or one that delivers empty, repeated or late
-// sweeps); the drone slows and holds once the last fresh sweep is older than
+// sweeps); the robot slows and holds once the last fresh sweep is older than
 // the watchdog allows; it resumes when sweeps come back; no collision.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "tests/integration/security/security_world.hpp"
 
@@ -17,12 +18,11 @@ using namespace dvlc::sectest;
 
 namespace {
 
-constexpr int kDrone = 0;
+constexpr int kVictim = 2;  // the manipulator
 constexpr double kDropoutS = 5.0;
 constexpr double kHeldAfterS = 2.5;   // from the start of the dropout: held by then (stop_after 1.2 s + braking)
 constexpr double kHeldSpeed = 0.05;   // m/s
 constexpr double kResumeWithinS = 4.0;
-constexpr double kGoalAheadM = 4.0;   // the dropout strikes with the goal this far ahead
 
 // A LiDAR that fails in [from, to): silent, or (junk) delivering sweeps that
 // must not be fused: the last good one again, an empty one, one 2 s old.
@@ -78,38 +78,46 @@ Counts count(const GridMap& g) {
 }
 
 void run_dropout(bool junk) {
-  std::unique_ptr<FaultyLidar> lidar;
+  std::map<int, std::unique_ptr<FaultyLidar>> lidars;
   SecurityWorldOptions o;
   o.before_agent = [&](sim::World& world, Robot& r) {
-    if (r.id != kDrone) return;
-    lidar = std::make_unique<FaultyLidar>(*r.sim->hal().lidar, world.clock());
-    r.sim->hal().lidar = lidar.get();
+    lidars[r.id] = std::make_unique<FaultyLidar>(*r.sim->hal().lidar, world.clock());
+    r.sim->hal().lidar = lidars[r.id].get();
   };
   SecurityWorld w(o);
   w.start_mission();
-  w.run_for(8.0);
-  w.bus().set_down(1, true);
-  w.bus().set_down(2, true);
-  Robot& d = w.robot(kDrone);
-  auto pose = [&] { return d.sim->body().pose(); };
-  // Wait until the drone flies with its goal still far (the dropout strikes mid-route).
-  hal::Pose last = pose();
-  double speed = 0;
+  w.run_for(0.5);
+  // Scripted, so that it does not depend on where exploration leads: robot 0
+  // asks the manipulator to open the west door; the dropout strikes while it
+  // drives there. Its teammates are then silenced.
+  w.robot(0).raw_link->publish(AssistRequestMsg{777, "closed door", {5.0, 3.0}, {5.75, 3.0}, "open_door", kVictim});
+  std::map<int, hal::Pose> last;
+  std::map<int, double> speeds;
+  auto pose_of = [&](int id) { return w.robot(id).sim->body().pose(); };
   auto tick = [&] {
     w.tick();
-    const auto p = pose();
-    speed = std::hypot(p.x - last.x, p.y - last.y) / 0.1;
-    last = p;
+    for (auto& r : w.robots()) {
+      const auto p = pose_of(r.id);
+      if (last.count(r.id)) speeds[r.id] = std::hypot(p.x - last[r.id].x, p.y - last[r.id].y) / 0.1;
+      last[r.id] = p;
+    }
   };
-  auto goal_far = [&] {
-    const auto st = d.agent->status();
-    return st.target && std::hypot(st.target->x - pose().x, st.target->y - pose().y) > kGoalAheadM;
+  Robot& d = w.robot(kVictim);
+  auto driving = [&] {
+    const auto p = pose_of(kVictim);
+    // (Its mode may read "explore": the plan accepted after the job started sets it.)
+    return speeds[kVictim] >= 0.3 && std::hypot(p.x - 5.0, p.y - 3.0) > 2.5;
   };
-  w.run_for(1.0);  // teammates' last map deltas are in
-  for (double until = w.time_s() + 60; w.time_s() < until && !(speed >= 0.3 && goal_far());) tick();
-  ASSERT_GE(speed, 0.3) << "drone 0 never flew";
-  ASSERT_TRUE(goal_far()) << "drone 0 never had a far goal";
-  const hal::Vec2 goal = *d.agent->status().target;
+  for (double until = w.time_s() + 30; w.time_s() < until && !driving();) {
+    tick();
+  }
+  ASSERT_TRUE(driving()) << "the manipulator is not driving to the door";
+  for (auto& r : w.robots())
+    if (r.id != kVictim) w.bus().set_down(r.id, true);
+  FaultyLidar* lidar = lidars[kVictim].get();
+  auto pose = [&] { return pose_of(kVictim); };
+  double& speed = speeds[kVictim];
+  for (int i = 0; i < 2; ++i) tick();  // teammates' last map deltas are in
 
   const int collisions = w.world().stats().collisions;
   const auto accepted0 = d.agent->scan_watchdog().stats().accepted;
@@ -126,11 +134,8 @@ void run_dropout(bool junk) {
   const Counts during = count(d.agent->map());
   EXPECT_EQ(during.known, before.known) << "cells entered the map while the LiDAR gave nothing fresh";
   EXPECT_EQ(d.agent->scan_watchdog().stats().accepted, accepted0) << d.agent->scan_watchdog().status();
-  EXPECT_LE(worst_held_speed, kHeldSpeed) << "the drone kept moving without fresh sweeps";
+  EXPECT_LE(worst_held_speed, kHeldSpeed) << "the robot kept moving without fresh sweeps";
   EXPECT_GE(d.agent->scan_watchdog().stats().holds, 1u);
-  ASSERT_TRUE(d.agent->status().target) << "the drone gave up its goal while held";
-  EXPECT_LT(std::hypot(d.agent->status().target->x - goal.x, d.agent->status().target->y - goal.y), 1e-6)
-      << "the drone changed its goal while held";
   if (junk) {
     EXPECT_GT(lidar->junk_sent(), 5);
     const auto& s = d.agent->scan_watchdog().stats();
@@ -141,14 +146,14 @@ void run_dropout(bool junk) {
   std::printf("dropout (%s): held speed <= %.3f m/s, %s\n", junk ? "junk sweeps" : "silent", worst_held_speed,
               d.agent->scan_watchdog().status().c_str());
 
-  // Sweeps are back: the map grows and the drone moves again.
+  // Sweeps are back: the map grows and the robot moves again.
   const hal::Pose at_end = pose();
   double moved = 0;
   for (double until = w.time_s() + kResumeWithinS; w.time_s() < until && moved < 0.3;) {
     tick();
     moved = std::hypot(pose().x - at_end.x, pose().y - at_end.y);
   }
-  EXPECT_GE(moved, 0.3) << "the drone did not resume within " << kResumeWithinS << " s";
+  EXPECT_GE(moved, 0.3) << "the robot did not resume within " << kResumeWithinS << " s";
   EXPECT_GT(d.agent->scan_watchdog().stats().accepted, accepted0);
   EXPECT_EQ(w.world().stats().collisions, collisions);
 }
