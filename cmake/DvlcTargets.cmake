@@ -28,12 +28,20 @@ function(dvlc_test)
   endif()
   add_executable(${A_NAME} ${A_SOURCES})
   target_link_libraries(${A_NAME} PRIVATE ${A_DEPS} GTest::gtest GTest::gtest_main GTest::gmock Threads::Threads)
-  # Several labels: keep the list one property value.
-  string(REPLACE ";" "\\;" _labels "${A_LABELS}")
+  # Labels and timeout are set after discovery, from an include file ctest
+  # reads after the discovered list: passed through gtest_discover_tests'
+  # PROPERTIES, a list of labels loses all but its first element and the
+  # properties after it (TIMEOUT).
   gtest_discover_tests(${A_NAME}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${_labels}" TIMEOUT ${A_TIMEOUT}
+    TEST_LIST ${A_NAME}_TESTS
     DISCOVERY_TIMEOUT 60)
+  set(_inc "${CMAKE_CURRENT_BINARY_DIR}/${A_NAME}_properties.cmake")
+  file(WRITE "${_inc}"
+    "if(${A_NAME}_TESTS)\n"
+    "  set_tests_properties(\${${A_NAME}_TESTS} PROPERTIES LABELS \"${A_LABELS}\" TIMEOUT ${A_TIMEOUT})\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_inc}")
 endfunction()
 
 # dvlc_bench(NAME <exe> SOURCES ... DEPS ...): Google Benchmark, label bench.
