@@ -155,6 +155,30 @@ std::optional<VerbInfo> verb_of(const std::vector<std::string>& t, size_t i, siz
   return std::nullopt;
 }
 
+// "make sure someone checks the garage": an indefinite pronoun that acts (an
+// action verb, plain or with -s/-es, or a modal right after it) is who does
+// the task, not whom it seeks ("find anyone inside", "if anyone is trapped"
+// stay targets).
+bool acting_subject(const std::vector<std::string>& t, size_t pronoun, size_t next) {
+  static constexpr std::string_view kPronouns[] = {"someone", "somebody", "anyone", "anybody", "everyone", "everybody"};
+  if (std::find(std::begin(kPronouns), std::end(kPronouns), t[pronoun]) == std::end(kPronouns)) return false;
+  if (next >= t.size()) return false;
+  static constexpr std::string_view kModals[] = {"should", "must", "will", "shall", "needs", "has", "could", "would"};
+  if (std::find(std::begin(kModals), std::end(kModals), t[next]) != std::end(kModals)) return true;
+  std::vector<std::string> v{t[next]};
+  const std::string& w = t[next];
+  if (w.size() > 3 && w.back() == 's') {
+    v.push_back(w.substr(0, w.size() - 1));
+    if (w.size() > 4 && w[w.size() - 2] == 'e') v.push_back(w.substr(0, w.size() - 2));
+  }
+  size_t len = 1;
+  for (size_t k = 0; k < v.size(); ++k) {
+    std::vector<std::string> one{v[k]};
+    if (verb_of(one, 0, len)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::span<const std::string_view> room_types() { return kRoomTypes; }
@@ -344,6 +368,7 @@ TaskSpec parse_instruction(std::string_view text) {
   for (size_t mi = 0; mi < mentions.size(); ++mi) {
     const Mention& m = mentions[mi];
     if (qualifier[mi]) continue;
+    if (m.kind == TargetKind::Object && m.length == 1 && acting_subject(tokens, m.token, m.token + 1)) continue;
     // "garage door": a room word right before a door word qualifies the door.
     if (m.kind == TargetKind::Room && mi + 1 < mentions.size() && mentions[mi + 1].kind == TargetKind::Door &&
         mentions[mi + 1].token == m.token + m.length)

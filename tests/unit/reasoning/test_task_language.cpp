@@ -187,3 +187,17 @@ TEST(Statements, ExplorationCompletePhrases) {
   EXPECT_TRUE(exploration_complete("Exploration complete"));
   EXPECT_FALSE(exploration_complete("3 candidates, heading to 2"));
 }
+
+TEST(Instruction, AnIndefinitePronounThatActsIsTheDoerNotATarget) {
+  const auto a = parse_instruction("Look for the wall clock and make sure someone checks the garage.");
+  EXPECT_TRUE(target(a, "clock"));
+  EXPECT_TRUE(target(a, "Garage"));
+  EXPECT_FALSE(target(a, "person"));
+  EXPECT_EQ(a.targets.size(), 2u);
+  EXPECT_FALSE(target(parse_instruction("Somebody should inspect the kitchen."), "person"));
+  EXPECT_FALSE(target(parse_instruction("Make sure anybody searches the office."), "person"));
+  // Sought, not acting: still a person to find.
+  EXPECT_TRUE(target(parse_instruction("Find anyone still inside the building."), "person"));
+  EXPECT_TRUE(target(parse_instruction("Check whether anyone is trapped in the ruins."), "person"));
+  EXPECT_TRUE(target(parse_instruction("Search for someone in the garage."), "person"));
+}
