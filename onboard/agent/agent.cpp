@@ -376,6 +376,7 @@ void Agent::on_reply(const Pending& p, const ReasonerReply& r) {
   if (p.purpose == "summary") return on_summary(p, r.reply);
   if (p.purpose == "rooms") return on_room_classification(r.reply);
   if (p.purpose == "place") return on_place_selection(r.reply);
+  if (p.purpose == "room_check") return on_room_check(r.reply);
   if (p.purpose == "terminate") return on_termination(r.reply);
   if (p.purpose == "explore") return on_exploration(r.reply);
   if (p.purpose == "handle") return on_handle_grounding(p, r.reply);

@@ -137,6 +137,13 @@ class Agent {
   void perception_tick();
   void on_verification(const Pending& p, const Json& reply);
   void on_grounding(const Pending& p, const Json& reply);
+  void approach_target(const std::string& label, hal::Vec2 target, Mode mode, double standoff);
+  void report_object(const std::string& object, hal::Vec2 at, bool needs_operation);
+  // agent_room_check.cpp
+  void start_room_check(const std::string& type);
+  void room_check_scene(const Pending& p, const std::string& statement);
+  void on_room_check(const Json& reply);
+  bool ruled_out(const std::string& type, int room) const;
   void on_blocked_door(const Pending& p, const Json& reply);
   void on_summary(const Pending& p, const Json& reply);
   void rooms_tick();
@@ -228,6 +235,17 @@ class Agent {
 
   std::map<Ticket, Pending> pending_;
   std::optional<Candidate> goal_;
+  // A room label is confirmed from inside, on fresh photos, before it is
+  // reported; where a check said otherwise, that type is not sought again.
+  struct RoomCheck {
+    std::string type;
+    hal::Vec2 at;
+    double since_s = 0;
+    bool asked = false;
+    RoomClassificationRequest req;
+  };
+  std::optional<RoomCheck> room_check_;
+  std::vector<std::pair<std::string, hal::Vec2>> not_rooms_;
   std::vector<Candidate> offered_;
   double goal_started_s_ = -1;
   double last_perception_s_ = -1e9, last_rooms_s_ = -1e9, last_state_s_ = -1e9, last_summary_s_ = -1e9;

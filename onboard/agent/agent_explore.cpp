@@ -127,8 +127,7 @@ void Agent::explore_tick() {
       // Arrived in the task-relevant room: entered, and labelled as chosen.
       const auto here = mapper_->grid().to_cell(pose_.x, pose_.y);
       // (The goal is a point well inside the region, so arriving is entering.)
-      if (classified_rooms_.label_at(mapper_->grid(), here) == goal_->room_id)
-        record_discovery(goal_->label.substr(5), true, {pose_.x, pose_.y});
+      if (classified_rooms_.label_at(mapper_->grid(), here) == goal_->room_id) start_room_check(goal_->label.substr(5));
     }
     goal_.reset();
     link_.publish(GoalMsg{false, {}});

@@ -11,6 +11,7 @@
 #include "hal/object_vocabulary.hpp"
 #include "onboard/agent/agent.hpp"
 #include "onboard/agent/assist_job.hpp"
+#include "onboard/agent/scene_objects.hpp"
 #include "onboard/perception/grounding.hpp"
 #include "onboard/reasoning/reply_validator.hpp"
 
@@ -27,32 +28,6 @@ std::set<int> team_ids(const std::vector<RobotDescription>& team) {
   return s;
 }
 
-// Vocabulary words a scene statement mentions, for the room classifier's
-// object list.
-std::vector<std::string> mentioned_objects(const std::string& text) {
-  // Longest labels first, each match blanked out, whole words only: "hospital
-  // bed" is not also a bed, "medical cart" not a car.
-  std::vector<const hal::ObjectClass*> classes;
-  for (const auto& c : hal::object_classes()) classes.push_back(&c);
-  std::sort(classes.begin(), classes.end(), [](auto* a, auto* b) { return a->label.size() > b->label.size(); });
-  std::string low = text;
-  std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return std::tolower(c); });
-  auto boundary = [&](size_t i) { return i >= low.size() || !std::isalpha(static_cast<unsigned char>(low[i])); };
-  std::vector<std::string> out;
-  for (const auto* c : classes) {
-    const std::string label(c->label);
-    for (size_t at = low.find(label); at != std::string::npos; at = low.find(label, at + 1)) {
-      const size_t end = at + label.size();
-      // Plurals count ("two chairs").
-      const size_t word_end = (end < low.size() && low[end] == 's') ? end + 1 : end;
-      if ((at == 0 || boundary(at - 1)) && boundary(word_end)) {
-        out.emplace_back(c->name);
-        std::fill(low.begin() + at, low.begin() + end, ' ');
-      }
-    }
-  }
-  return out;
-}
 }  // namespace
 
 void Agent::perception_tick() {
@@ -122,38 +97,48 @@ void Agent::on_grounding(const Pending& p, const Json& reply) {
     motion_.go_to(mapper_->grid(), pose_, job_->approach, 0.35);
     trace(cfg_.self.id, now_s(), "pick: %s seen at (%.2f, %.2f)", p.object.c_str(), g.position.x, g.position.y);
   }
-  if (history_.already_found(p.object, g.position, cfg_.same_target_distance)) return;
   const bool needs_operation = r.value->action_type == 1;
+  report_object(p.object, g.position, needs_operation);
+}
+
+void Agent::report_object(const std::string& object, hal::Vec2 at, bool needs_operation) {
+  if (history_.already_found(object, at, cfg_.same_target_distance)) return;
+  const bool self_pick = needs_operation && hal_.arm && !job_ && (cfg_.self.can("pick_up") || cfg_.ablations.no_capability_awareness);
   // Capability mismatch: ask a teammate, keep the place as a semantic cue.
-  if (needs_operation && !cfg_.self.can("pick_up") && !cfg_.ablations.no_capability_awareness)
-    request_pick(p.object, g.position);
+  if (needs_operation && !cfg_.self.can("pick_up") && !cfg_.ablations.no_capability_awareness) request_pick(object, at);
   set_mode(Mode::Execute);
-  record_discovery(p.object, false, g.position);
+  record_discovery(object, false, at);
   count_step("execute");
   // Able to pick it (or, without capability awareness, taking it on anyway):
   // pick it now; a body without an arm only goes there.
-  if (needs_operation && hal_.arm && !job_ && (cfg_.self.can("pick_up") || cfg_.ablations.no_capability_awareness)) {
-    start_pick_job(p.object, g.position, next_request_id_++, cfg_.self.id);
+  if (self_pick) {
+    start_pick_job(object, at, next_request_id_++, cfg_.self.id);
     return;
   }
   set_mode(job_ ? Mode::Assist : Mode::Explore);
   if (job_) return;
   // Execute: p* = p^a, go to the target (into the place that holds it, where
   // the scene description and the room label will come from).
+  approach_target(object, at, Mode::Execute, 1.0);
+}
+
+// Goes to `standoff` metres short of `target` on the line from here (nothing
+// when that is less than 0.5 m of travel).
+void Agent::approach_target(const std::string& label, hal::Vec2 target, Mode mode, double standoff) {
   const hal::Vec2 here{pose_.x, pose_.y};
-  const double d = std::hypot(g.position.x - here.x, g.position.y - here.y);
-  if (d < 1.5) return;
-  const double k = (d - 1.0) / d;
+  const double d = std::hypot(target.x - here.x, target.y - here.y);
+  if (d < standoff + 0.5) return;
+  const double k = (d - standoff) / d;
   Candidate c;
-  c.raw = g.position;
-  c.position = {here.x + k * (g.position.x - here.x), here.y + k * (g.position.y - here.y)};
+  c.raw = target;
+  c.position = {here.x + k * (target.x - here.x), here.y + k * (target.y - here.y)};
   c.semantic = true;
-  c.label = p.object;
+  c.label = label;
   if (motion_.go_to(mapper_->grid(), pose_, c.position, 0.6)) {
     goal_ = c;
     goal_started_s_ = now_s();
     link_.publish(GoalMsg{true, c.position});
-    set_mode(Mode::Execute);
+    set_mode(mode);
   }
 }
 
@@ -232,9 +217,11 @@ void Agent::on_summary(const Pending& p, const Json& reply) {
   auto r = parse_task_summary(reply);
   if (!r.ok()) return;
   const hal::Vec2 at{p.snap->pose.x, p.snap->pose.y};
+  trace(cfg_.self.id, now_s(), "scene at (%.1f, %.1f): %s", at.x, at.y, r.value->statement.c_str());
   scenes_.push_back({at, r.value->statement});
   if (scenes_.size() > 200) scenes_.erase(scenes_.begin());
   link_.publish(SceneMsg{at, r.value->statement, mentioned_objects(r.value->statement)});
+  room_check_scene(p, r.value->statement);
 }
 
 void Agent::rooms_tick() {
@@ -303,10 +290,9 @@ void Agent::on_place_selection(const Json& reply) {
   const auto here = mapper_->grid().to_cell(pose_.x, pose_.y);
   // Labelled only from well inside the region (a region can reach past an
   // open doorway); otherwise the robot goes in first.
+  if (room_check_ || ruled_out(type, room)) return;
   if (classified_rooms_.well_inside(mapper_->grid(), here, room, kEnteredMarginM)) {
-    set_mode(Mode::Execute);
-    record_discovery(type, true, {pose_.x, pose_.y});
-    set_mode(job_ ? Mode::Assist : Mode::Explore);
+    if (!history_.already_found(type, {pose_.x, pose_.y}, 4.0)) start_room_check(type);
     return;
   }
   // The relevant room is known but not entered: go into it (execute).

@@ -1,0 +1,86 @@
+// Confirming a room label from inside. A region's description is the scene
+// made nearest its centre, and what a camera sees through a doorway (a car
+// in the garage next door) lands in the room the robot stands in; regions
+// are also re-segmented as the map grows, and descriptions move with them.
+// So a robot that has entered the room it was sent to looks again: a fresh
+// panorama, classified on its own, must give the same type before the room is
+// reported. Where it does not, that type is not sought in that region again.
+#include <cmath>
+#include <cstdio>
+
+#include "onboard/agent/agent.hpp"
+#include "onboard/agent/scene_objects.hpp"
+#include "onboard/reasoning/reply_validator.hpp"
+
+namespace dvlc::onboard {
+
+namespace {
+constexpr double kCheckTimeoutS = 25.0;   // no fresh panorama by then: given up
+constexpr double kCheckPoseM = 1.0;       // the panorama must be taken here
+constexpr double kRuledOutRadiusM = 2.0;  // a rejected place near a region's centre rules it out
+}  // namespace
+
+void Agent::start_room_check(const std::string& type) {
+  room_check_ = RoomCheck{type, {pose_.x, pose_.y}, now_s(), false, {}};
+  last_summary_s_ = -1e9;  // a panorama at the next perception round
+  trace(cfg_.self.id, now_s(), "room check: is this the %s?", type.c_str());
+}
+
+void Agent::room_check_scene(const Pending& p, const std::string& statement) {
+  if (!room_check_ || room_check_->asked) return;
+  if (now_s() - room_check_->since_s > kCheckTimeoutS) {
+    room_check_.reset();
+    return;
+  }
+  if (std::hypot(p.snap->pose.x - room_check_->at.x, p.snap->pose.y - room_check_->at.y) > kCheckPoseM) return;
+  AreaObservation a;
+  a.id = "0";
+  const auto here = mapper_->grid().to_cell(room_check_->at.x, room_check_->at.y);
+  const int label = classified_rooms_.label_at(mapper_->grid(), here);
+  for (const auto& r : classified_rooms_.rooms)
+    if (r.id == label) {
+      a.width = (r.max_x - r.min_x + 1) * mapper_->grid().resolution();
+      a.height = (r.max_y - r.min_y + 1) * mapper_->grid().resolution();
+    }
+  for (const auto& o : mentioned_objects(statement)) {
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "%s,%.1f,%.1f", o.c_str(), room_check_->at.x, room_check_->at.y);
+    a.objects.emplace_back(buf);
+  }
+  room_check_->req.areas = {a};
+  room_check_->asked = true;
+  submit(make_request(cfg_.self.id, room_check_->req), Pending{PromptType::RoomClassification, "room_check"});
+}
+
+void Agent::on_room_check(const Json& reply) {
+  if (!room_check_) return;
+  const RoomCheck check = *room_check_;
+  room_check_.reset();
+  auto r = parse_room_classification(reply, check.req);
+  if (!r.ok()) {
+    emit(AgentEventKind::Fallback, "room_check: " + r.error);
+    return;
+  }
+  const std::string seen = r.value->results.empty() ? "Unknown" : r.value->results.front().area_type;
+  if (seen != check.type) {
+    trace(cfg_.self.id, now_s(), "room check: not the %s (looks like %s)", check.type.c_str(), seen.c_str());
+    not_rooms_.emplace_back(check.type, check.at);
+    return;
+  }
+  const Mode back = mode_;
+  set_mode(Mode::Execute);
+  record_discovery(check.type, true, check.at);
+  set_mode(back == Mode::Execute ? Mode::Explore : back);
+}
+
+bool Agent::ruled_out(const std::string& type, int room) const {
+  for (const auto& [t, at] : not_rooms_) {
+    if (t != type) continue;
+    if (classified_rooms_.label_at(mapper_->grid(), mapper_->grid().to_cell(at.x, at.y)) == room) return true;
+    for (const auto& r : classified_rooms_.rooms)
+      if (r.id == room && std::hypot(r.centroid.x - at.x, r.centroid.y - at.y) < kRuledOutRadiusM) return true;
+  }
+  return false;
+}
+
+}  // namespace dvlc::onboard

@@ -1,0 +1,13 @@
+#pragma once
+// The vocabulary objects a scene statement names, for the room classifier's
+// object lists.
+#include <string>
+#include <vector>
+
+namespace dvlc::onboard {
+
+// Class names, longest labels matched first, whole words, plurals counted
+// ("two chairs" is a chair; "hospital bed" is not also a bed).
+std::vector<std::string> mentioned_objects(const std::string& text);
+
+}  // namespace dvlc::onboard
