@@ -20,8 +20,4 @@ if(TARGET dvlc)
             --http-latency 2 --budget 400 --fault-malformed 0.1 --fault-out-of-range 0.1 --seed 7)
   set_tests_properties(backends_e2e_home_http backends_e2e_home_http_faults PROPERTIES
     LABELS integration TIMEOUT 600 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  # The clean seed-1 HTTP mission fails today (garage never explored after its
-  # door opens: no_valid_target; the replay reproduces that exactly): out of
-  # `make test` (label e2e) until the agent sends a robot through opened doors.
-  set_tests_properties(backends_e2e_home_http PROPERTIES LABELS "integration;e2e")
 endif()
