@@ -153,6 +153,7 @@ void Agent::ingest_sensors() {
   last_scan_insert_s_ = t;
   hal::Pose sensor = pose_;
   sensor.z += hal_.lidar->mount_height();
+  DecisionCycleMeter::Scope timed(cycle_meter_, DecisionCycleMeter::Part::Sweep);
   mapper_->insert_scan(*scan, sensor);
 }
 
@@ -234,6 +235,7 @@ void Agent::handle(const Envelope& e) {
           mate.pose = m.pose;
           mate.mode = m.mode;
         } else if constexpr (std::is_same_v<T, MapDeltaMsg>) {
+          DecisionCycleMeter::Scope timed(cycle_meter_, DecisionCycleMeter::Part::Deltas);
           mapper_->fuse(m);
         } else if constexpr (std::is_same_v<T, CandidatesMsg>) {
           mate.candidates.clear();

@@ -16,6 +16,7 @@
 #include "onboard/agent/actuator_health.hpp"
 #include "onboard/agent/agent_config.hpp"
 #include "onboard/agent/agent_events.hpp"
+#include "onboard/agent/decision_cycle_meter.hpp"
 #include "onboard/agent/motion_controller.hpp"
 #include "onboard/agent/scan_watchdog.hpp"
 #include "onboard/agent/task_history.hpp"
@@ -44,9 +45,7 @@ struct AgentStatus {
   std::map<int, double> teammate_age_s;  // time since last message, by teammate
 };
 
-struct CycleTimes {  // decision-cycle compute (for the benchmark and the report)
-  std::vector<double> samples_ms;
-};
+using CycleTimes = DecisionCycleSamples;  // decision-cycle compute (for the benchmark and the report)
 
 class Agent {
  public:
@@ -69,7 +68,7 @@ class Agent {
   // (fused like a teammate's cells) and step count; false if `cells` does not fit the map.
   bool restore(const TaskHistory& history, const std::vector<Cell>& cells, int steps);
   const AgentConfig& config() const { return cfg_; }
-  const CycleTimes& cycle_times() const { return cycle_times_; }
+  const CycleTimes& cycle_times() const { return cycle_meter_.times(); }
   const ActuatorHealth& actuator_health() const { return actuator_health_; }
   const ScanWatchdog& scan_watchdog() const { return scan_watchdog_; }
   // Called with each mini-map the exploration decision saw.
@@ -255,7 +254,7 @@ class Agent {
   int steps_ = 0;
   uint32_t next_request_id_ = 1;
   int camera_cursor_ = 0;
-  CycleTimes cycle_times_;
+  DecisionCycleMeter cycle_meter_;
 };
 
 }  // namespace dvlc::onboard

@@ -3,7 +3,6 @@
 // or by expected coverage (the geometric greedy baseline), the conflict check
 // against teammates' latest goals, then the motion layer.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -135,8 +134,12 @@ void Agent::explore_tick() {
   }
   if (in_flight("explore") || t < wait_until_s_) return;
 
-  const auto t0 = std::chrono::steady_clock::now();
-  auto cands = current_candidates();
+  cycle_meter_.begin();  // report.json decision_cycle_ms: thread CPU time of the cycle's compute
+  std::vector<Candidate> cands;
+  {
+    DecisionCycleMeter::Scope timed(cycle_meter_, DecisionCycleMeter::Part::Candidates);
+    cands = current_candidates();
+  }
   if (t - last_candidates_sent_s_ > 3.0) {
     last_candidates_sent_s_ = t;
     CandidatesMsg m;
@@ -146,13 +149,12 @@ void Agent::explore_tick() {
   }
   no_candidates_ = cands.empty();
   if (cands.empty()) {
+    cycle_meter_.discard();  // nothing offered: not a decision
     offered_.clear();
     wait_until_s_ = t + 2.0;  // wait for the next map update
     return;
   }
-  choose_target(std::move(cands));
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  if (cycle_times_.samples_ms.size() < 100000) cycle_times_.samples_ms.push_back(ms);
+  choose_target(std::move(cands));  // the cycle closes with the A* of go_explore
 }
 
 void Agent::explore_geometric() {
@@ -185,7 +187,10 @@ void Agent::choose_target(std::vector<Candidate> cands) {
   if (!task_assign_.empty()) req.pending_subtasks.push_back(task_assign_);
   for (const auto& r : rooms_.rooms)
     if (!r.description.empty()) req.room_descriptions.emplace_back(r.id, r.description);
-  req.minimap = render_minimap();
+  {
+    DecisionCycleMeter::Scope timed(cycle_meter_, DecisionCycleMeter::Part::Minimap);
+    req.minimap = render_minimap();
+  }
   if (minimap_sink_) minimap_sink_(req.minimap, steps_ + 1);
   submit(make_request(cfg_.self.id, req), Pending{PromptType::ExplorationSelection, "explore"});
 }
@@ -227,7 +232,13 @@ void Agent::on_exploration(const Json& reply) {
 }
 
 void Agent::go_explore(const Candidate& c) {
-  if (!motion_.go_to(mapper_->grid(), pose_, c.position, 0.5)) {
+  bool routed = false;
+  {
+    DecisionCycleMeter::Scope timed(cycle_meter_, DecisionCycleMeter::Part::Astar);
+    routed = motion_.go_to(mapper_->grid(), pose_, c.position, 0.5);
+  }
+  cycle_meter_.close();
+  if (!routed) {
     blacklist_.emplace_back(c.position, now_s() + kBlacklistS);
     wait_until_s_ = now_s() + 0.5;
     return;
