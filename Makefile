@@ -30,8 +30,8 @@ test: build
 	cd $(BUILD) && ctest -LE 'bench|e2e' --output-on-failure -j$(JOBS) $(CTEST_ARGS)
 
 # The end-to-end missions alone: the HTTP missions (live run and replay) and
-# the multiprocess launches. Those labelled e2e (the clean HTTP mission, the
-# whole-mission launches) are out of `make test` while they fail.
+# the multiprocess launches (all also part of `make test`). A test labelled
+# e2e would be kept out of `make test`; none is today.
 e2e: build
 	cd $(BUILD) && ctest -R '^backends_e2e|^MultiprocessMission' --output-on-failure
 

@@ -10,16 +10,14 @@ dvlc_test(NAME test_multiprocess_mission
   LABELS multiprocess TIMEOUT 300)
 target_compile_definitions(test_multiprocess_mission PRIVATE DVLC_BIN_DIR="$<TARGET_FILE_DIR:dvlc>")
 add_dependencies(test_multiprocess_mission dvlc dvlcd dvlc-world)
-# The whole-mission runs (loopback, namespaces) also carry `e2e`: under heavy
-# machine load the lockstep world presumes slow daemons dead and the home
-# mission was seen to fail (no_valid_target, garage missing) — out of
-# `make test` until that is understood; `ctest -L multiprocess` runs them all.
+# The whole-mission runs (loopback, namespaces) are part of `make test` again
+# since opened doors lead somewhere (the garage was the home mission's failure
+# under load). Labels set after discovery (see dvlc_test).
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/multiprocess_labels.cmake
      "set_tests_properties(MultiprocessMission.KilledDroneIsNoticedWithin3sAndRejoinsAfterRestart\n"
-     "  PROPERTIES LABELS \"integration;multiprocess\")\n"
-     "set_tests_properties(MultiprocessMission.HomeAsFourProcessesOnLoopback\n"
+     "  MultiprocessMission.HomeAsFourProcessesOnLoopback\n"
      "  MultiprocessMission.HomeAcrossNetworkNamespaces\n"
-     "  PROPERTIES LABELS \"integration;multiprocess;e2e\")\n")
+     "  PROPERTIES LABELS \"integration;multiprocess\" TIMEOUT 300)\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/multiprocess_labels.cmake)
 
 # The simulator link's codecs and remote actuators (pure, no DDS).
