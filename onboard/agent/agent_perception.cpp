@@ -224,6 +224,18 @@ void Agent::on_summary(const Pending& p, const Json& reply) {
   room_check_scene(p, r.value->statement);
 }
 
+std::vector<std::string> Agent::found_objects_in(const RoomSegmentation& seg, int room) const {
+  std::vector<std::string> out;
+  if (room < 0) return out;
+  for (const auto& f : history_.found()) {
+    if (f.is_room || seg.label_at(mapper_->grid(), mapper_->grid().to_cell(f.position.x, f.position.y)) != room) continue;
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "%s,%.1f,%.1f", f.target.c_str(), f.position.x, f.position.y);
+    out.emplace_back(buf);
+  }
+  return out;
+}
+
 void Agent::rooms_tick() {
   const double t = now_s();
   if (t - last_rooms_s_ < cfg_.room_update_period_s || in_flight("rooms") || in_flight("place")) return;
@@ -233,7 +245,6 @@ void Agent::rooms_tick() {
   room_types_.clear();
   RoomClassificationRequest req;
   for (const auto& r : rooms_.rooms) {
-    if (r.description.empty()) continue;
     AreaObservation a;
     a.id = std::to_string(r.id);
     a.width = (r.max_x - r.min_x + 1) * mapper_->grid().resolution();
@@ -243,6 +254,9 @@ void Agent::rooms_tick() {
       std::snprintf(buf, sizeof(buf), "%s,%.1f,%.1f", o.c_str(), r.centroid.x, r.centroid.y);
       a.objects.emplace_back(buf);
     }
+    // Objects the team has found (grounded) inside the region, at their places.
+    for (const auto& o : found_objects_in(rooms_, r.id)) a.objects.push_back(o);
+    if (a.objects.empty()) continue;
     req.areas.push_back(a);
   }
   if (req.areas.empty()) return;

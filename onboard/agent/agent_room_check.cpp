@@ -47,6 +47,7 @@ void Agent::room_check_scene(const Pending& p, const std::string& statement) {
     std::snprintf(buf, sizeof(buf), "%s,%.1f,%.1f", o.c_str(), room_check_->at.x, room_check_->at.y);
     a.objects.emplace_back(buf);
   }
+  for (const auto& o : found_objects_in(classified_rooms_, label)) a.objects.push_back(o);
   room_check_->req.areas = {a};
   room_check_->asked = true;
   submit(make_request(cfg_.self.id, room_check_->req), Pending{PromptType::RoomClassification, "room_check"});
