@@ -146,7 +146,7 @@ class Agent {
   void on_blocked_door(const Pending& p, const Json& reply);
   void on_summary(const Pending& p, const Json& reply);
   void rooms_tick();
-  std::vector<std::string> found_objects_in(const RoomSegmentation& seg, int room) const;
+  AreaObservation observe_area(const RoomSegmentation& seg, int room, const std::string& text, hal::Vec2 text_at) const;
   void on_room_classification(const Json& reply);
   void on_place_selection(const Json& reply);
   hal::Vec2 entry_point(const RoomRegion& region, CellIndex here) const;

@@ -39,7 +39,7 @@ std::vector<Candidate> Agent::current_candidates() {
   // Semantic cues: the far side of every door that has been opened. The
   // LiDAR maps that space through the doorway at once, but nobody has looked
   // at it: the cue stays until a description was made inside (by anyone).
-  std::vector<hal::Vec2> unseen_behind_doors;
+  std::vector<bool> unseen(all.size(), false);  // by index into `all`
   for (const auto& d : doors_) {
     if (d.state != DoorState::Opened) continue;
     const double dx = d.position.x - d.approach.x, dy = d.position.y - d.approach.y;
@@ -54,30 +54,29 @@ std::vector<Candidate> Agent::current_candidates() {
     for (const auto& sc : scenes_)
       seen = seen || (region >= 0 ? rooms_.label_at(map, map.to_cell(sc.position.x, sc.position.y)) == region
                                   : dist(sc.position, c.position) < kCoverageRadius);
-    if (!seen) unseen_behind_doors.push_back(c.position);
+    unseen.push_back(!seen);
     all.push_back(c);
   }
   const double t = now_s();
   blacklist_.erase(std::remove_if(blacklist_.begin(), blacklist_.end(), [&](const auto& b) { return b.second < t; }),
                    blacklist_.end());
-  auto usable = [&](const Candidate& c) {
+  auto usable = [&](const Candidate& c, bool unseen_cue) {
     if (!cfg_.geofence.contains(c.position)) return false;
     if (map.at_world(c.position.x, c.position.y) == Cell::Occupied) return false;
     for (const auto& b : blacklist_)
       if (dist(b.first, c.position) < 1.0) return false;
-    for (const auto& u : unseen_behind_doors)
-      if (c.semantic && dist(u, c.position) < 1e-9) return true;
+    if (unseen_cue) return true;
     // Stale cues (all around already explored) are not worth a trip.
     return expected_coverage(map, c.position, kCoverageRadius) >= 1.0;
   };
   std::vector<Candidate> kept;
-  for (auto& c : all)
-    if (usable(c)) kept.push_back(c);
+  for (size_t i = 0; i < all.size(); ++i)
+    if (usable(all[i], unseen[i])) kept.push_back(all[i]);
   // Room boundaries miss open ends (a corridor running into the unknown):
   // with fewer cues than robots, the frontiers of the map join in.
   if (kept.size() < cfg_.team.size()) {
     for (auto& f : frontier_candidates(map, cfg_.candidates)) {
-      if (!usable(f)) continue;
+      if (!usable(f, false)) continue;
       bool near = false;
       for (const auto& k : kept) near = near || dist(k.position, f.position) < cfg_.candidates.tau_m;
       if (near) continue;

@@ -224,16 +224,29 @@ void Agent::on_summary(const Pending& p, const Json& reply) {
   room_check_scene(p, r.value->statement);
 }
 
-std::vector<std::string> Agent::found_objects_in(const RoomSegmentation& seg, int room) const {
-  std::vector<std::string> out;
-  if (room < 0) return out;
-  for (const auto& f : history_.found()) {
-    if (f.is_room || seg.label_at(mapper_->grid(), mapper_->grid().to_cell(f.position.x, f.position.y)) != room) continue;
+// What the room classifier is told about a region: its size, the objects a
+// scene statement names (placed where the statement was made) and the objects
+// the team has found (grounded) inside the region, at their places.
+AreaObservation Agent::observe_area(const RoomSegmentation& seg, int room, const std::string& text,
+                                    hal::Vec2 text_at) const {
+  const GridMap& g = mapper_->grid();
+  AreaObservation a;
+  a.id = std::to_string(room);
+  for (const auto& r : seg.rooms)
+    if (r.id == room) {
+      a.width = (r.max_x - r.min_x + 1) * g.resolution();
+      a.height = (r.max_y - r.min_y + 1) * g.resolution();
+    }
+  auto add = [&](const std::string& name, hal::Vec2 at) {
     char buf[96];
-    std::snprintf(buf, sizeof(buf), "%s,%.1f,%.1f", f.target.c_str(), f.position.x, f.position.y);
-    out.emplace_back(buf);
-  }
-  return out;
+    std::snprintf(buf, sizeof(buf), "%s,%.1f,%.1f", name.c_str(), at.x, at.y);
+    a.objects.emplace_back(buf);
+  };
+  for (const auto& o : mentioned_objects(text)) add(o, text_at);
+  if (room >= 0)
+    for (const auto& f : history_.found())
+      if (!f.is_room && seg.label_at(g, g.to_cell(f.position.x, f.position.y)) == room) add(f.target, f.position);
+  return a;
 }
 
 void Agent::rooms_tick() {
@@ -245,19 +258,8 @@ void Agent::rooms_tick() {
   room_types_.clear();
   RoomClassificationRequest req;
   for (const auto& r : rooms_.rooms) {
-    AreaObservation a;
-    a.id = std::to_string(r.id);
-    a.width = (r.max_x - r.min_x + 1) * mapper_->grid().resolution();
-    a.height = (r.max_y - r.min_y + 1) * mapper_->grid().resolution();
-    for (const auto& o : mentioned_objects(r.description)) {
-      char buf[96];
-      std::snprintf(buf, sizeof(buf), "%s,%.1f,%.1f", o.c_str(), r.centroid.x, r.centroid.y);
-      a.objects.emplace_back(buf);
-    }
-    // Objects the team has found (grounded) inside the region, at their places.
-    for (const auto& o : found_objects_in(rooms_, r.id)) a.objects.push_back(o);
-    if (a.objects.empty()) continue;
-    req.areas.push_back(a);
+    AreaObservation a = observe_area(rooms_, r.id, r.description, r.centroid);
+    if (!a.objects.empty()) req.areas.push_back(std::move(a));
   }
   if (req.areas.empty()) return;
   classified_ = req;

@@ -6,7 +6,6 @@
 // panorama, classified on its own, must give the same type before the room is
 // reported. Where it does not, that type is not sought in that region again.
 #include <cmath>
-#include <cstdio>
 
 #include "onboard/agent/agent.hpp"
 #include "onboard/agent/scene_objects.hpp"
@@ -33,21 +32,10 @@ void Agent::room_check_scene(const Pending& p, const std::string& statement) {
     return;
   }
   if (std::hypot(p.snap->pose.x - room_check_->at.x, p.snap->pose.y - room_check_->at.y) > kCheckPoseM) return;
-  AreaObservation a;
-  a.id = "0";
   const auto here = mapper_->grid().to_cell(room_check_->at.x, room_check_->at.y);
-  const int label = classified_rooms_.label_at(mapper_->grid(), here);
-  for (const auto& r : classified_rooms_.rooms)
-    if (r.id == label) {
-      a.width = (r.max_x - r.min_x + 1) * mapper_->grid().resolution();
-      a.height = (r.max_y - r.min_y + 1) * mapper_->grid().resolution();
-    }
-  for (const auto& o : mentioned_objects(statement)) {
-    char buf[96];
-    std::snprintf(buf, sizeof(buf), "%s,%.1f,%.1f", o.c_str(), room_check_->at.x, room_check_->at.y);
-    a.objects.emplace_back(buf);
-  }
-  for (const auto& o : found_objects_in(classified_rooms_, label)) a.objects.push_back(o);
+  AreaObservation a =
+      observe_area(classified_rooms_, classified_rooms_.label_at(mapper_->grid(), here), statement, room_check_->at);
+  a.id = "0";
   room_check_->req.areas = {a};
   room_check_->asked = true;
   submit(make_request(cfg_.self.id, room_check_->req), Pending{PromptType::RoomClassification, "room_check"});
