@@ -93,6 +93,15 @@ std::string fresh_dir(const std::string& name) {
   return d.string();
 }
 
+// A failed run keeps its logs (world.log, one log per daemon, report.json).
+void remove_unless_failed(const std::string& dir) {
+  if (::testing::Test::HasFailure()) {
+    std::printf("[kept] logs of the failed run in %s\n", dir.c_str());
+    return;
+  }
+  fs::remove_all(dir);
+}
+
 void print_bandwidth(const json& r) {
   const double sim_s = r.value("sim_time_s", 1.0);
   for (const auto& [id, b] : r["bytes_sent"].items())
@@ -100,8 +109,21 @@ void print_bandwidth(const json& r) {
                 static_cast<unsigned long long>(b.get<uint64_t>()), sim_s, b.get<double>() / sim_s, kMaxTeamBytesPerS);
 }
 
+// The world's timeline without the mode changes: what was found, reported,
+// opened, lost and terminated, by whom and when.
+std::string timeline_text(const json& r) {
+  std::string out;
+  if (!r.contains("timeline")) return out;
+  for (const auto& e : r["timeline"])
+    out += fmt::format("  t={} robot {} {} '{}' at {}\n", e.value("t", 0.0), e.value("robot", -1), e.value("event", "?"),
+                       e.value("detail", ""), e.contains("position") ? e["position"].dump() : "");
+  return out;
+}
+
 void expect_report_ok(const json& r, size_t robots) {
-  EXPECT_TRUE(r.value("success", false)) << r.dump(2).substr(0, 3000);
+  EXPECT_TRUE(r.value("success", false)) << "missing " << r.value("missing", json::array()).dump() << ", failure stage "
+                                         << r.value("failure_stage", "?") << "\n"
+                                         << timeline_text(r) << r.dump(2).substr(0, 2000);
   ASSERT_TRUE(r.contains("bytes_sent"));
   EXPECT_EQ(r["bytes_sent"].size(), robots);
   const double sim_s = r.value("sim_time_s", 1.0);
@@ -136,7 +158,7 @@ TEST(MultiprocessMission, HomeAsFourProcessesOnLoopback) {
   // Nothing left behind: no process mentions the run's folder.
   EXPECT_TRUE(wait_for([&] { return processes_mentioning(out).empty(); }, 5s));
   for (const auto& s : processes_mentioning(out)) ADD_FAILURE() << "left running: " << s;
-  fs::remove_all(out);
+  remove_unless_failed(out);
 }
 
 // Starts the plan's processes (optionally each through a command prefix).
@@ -257,7 +279,7 @@ TEST(MultiprocessMission, KilledDroneIsNoticedWithin3sAndRejoinsAfterRestart) {
   EXPECT_GE(r["robot_liveness"][vid].value("presumed_dead", 0), 1);
   t.procs.stop_all(5s);
   EXPECT_TRUE(processes_mentioning(o.out_dir).empty());
-  fs::remove_all(o.out_dir);
+  remove_unless_failed(o.out_dir);
 }
 
 // ---- network namespaces ------------------------------------------------
@@ -369,7 +391,7 @@ TEST(MultiprocessMission, HomeAcrossNetworkNamespaces) {
   expect_report_ok(r, t.plan.robots.size());
   EXPECT_TRUE(processes_mentioning(o.out_dir).empty());
   ns.remove();
-  fs::remove_all(o.out_dir);
+  remove_unless_failed(o.out_dir);
 }
 
 }  // namespace
