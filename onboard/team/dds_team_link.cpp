@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <iterator>
 #include <map>
 #include <mutex>
 #include <random>
@@ -18,27 +17,6 @@
 namespace dvlc::onboard {
 
 namespace {
-
-struct TopicQos {
-  const char* name;
-  bool reliable;
-  bool transient_local;
-  int32_t writer_depth;
-  int32_t reader_depth;
-};
-
-// The table of the header comment, by TeamTopic.
-constexpr std::array<TopicQos, kTeamTopicCount> kTopicQos = {{
-    {"dvlc_mission", true, true, 8, 16},
-    {"dvlc_allocation", true, true, 32, 64},
-    {"dvlc_assistance", true, true, 32, 64},
-    {"dvlc_goal", true, true, 1, 4},
-    {"dvlc_statements", true, true, 256, 256},
-    {"dvlc_map", true, false, 64, 256},
-    {"dvlc_candidates", true, false, 4, 8},
-    {"dvlc_state", false, false, 1, 1},
-    {"dvlc_presence", true, true, 1, 1},
-}};
 
 size_t idx(TeamTopic t) { return static_cast<size_t>(t); }
 
@@ -74,37 +52,6 @@ std::string dds_error(const std::string& what, dds_return_t rc) {
 }
 
 }  // namespace
-
-const char* topic_name(TeamTopic t) { return kTopicQos[idx(t)].name; }
-
-TeamTopic topic_of(const TeamMessage& m) {
-  struct V {
-    TeamTopic operator()(const MissionMsg&) const { return TeamTopic::Mission; }
-    TeamTopic operator()(const TerminationMsg&) const { return TeamTopic::Mission; }
-    TeamTopic operator()(const AllocationProposal&) const { return TeamTopic::Allocation; }
-    TeamTopic operator()(const AllocationReview&) const { return TeamTopic::Allocation; }
-    TeamTopic operator()(const AllocationAccepted&) const { return TeamTopic::Allocation; }
-    TeamTopic operator()(const RobotStateMsg&) const { return TeamTopic::State; }
-    TeamTopic operator()(const MapDeltaMsg&) const { return TeamTopic::Map; }
-    TeamTopic operator()(const CandidatesMsg&) const { return TeamTopic::Candidates; }
-    TeamTopic operator()(const GoalMsg&) const { return TeamTopic::Goal; }
-    TeamTopic operator()(const SceneMsg&) const { return TeamTopic::Statements; }
-    TeamTopic operator()(const DiscoveryMsg&) const { return TeamTopic::Statements; }
-    TeamTopic operator()(const AssistRequestMsg&) const { return TeamTopic::Assistance; }
-    TeamTopic operator()(const AssistAcceptMsg&) const { return TeamTopic::Assistance; }
-    TeamTopic operator()(const AssistDoneMsg&) const { return TeamTopic::Assistance; }
-    // An authenticated message travels on its inner message's topic (same QoS).
-    TeamTopic operator()(const SealedMsg& s) const {
-      using T = TeamTopic;
-      static constexpr T kByKind[] = {T::Mission,    T::Allocation, T::Allocation, T::Allocation, T::State,
-                                      T::Map,        T::Candidates, T::Goal,       T::Statements, T::Statements,
-                                      T::Assistance, T::Assistance, T::Assistance, T::Mission};
-      static_assert(std::size(kByKind) + 1 == std::variant_size_v<TeamMessage>);
-      return s.kind < std::size(kByKind) ? kByKind[s.kind] : T::Mission;
-    }
-  };
-  return std::visit(V{}, m);
-}
 
 const char* to_string(TeammateEvent::Kind k) {
   switch (k) {
@@ -165,7 +112,7 @@ bool DdsTeamLink::setup(std::string* error) {
 
   const dds_duration_t lease = cfg_.liveliness_lease.count();
   for (size_t i = 0; i < kTeamTopicCount; ++i) {
-    const TopicQos& q = kTopicQos[i];
+    const TeamTopicSpec& q = team_topics()[i];
     topics_[i] = dds_create_topic(participant_, &dvlc_team_Packet_desc, q.name, nullptr, nullptr);
     if (topics_[i] < 0) return fail(dds_error(std::string("dds_create_topic ") + q.name, topics_[i]));
     dds_qos_t* qos = dds_create_qos();
@@ -387,7 +334,7 @@ std::string DdsTeamLink::status() const {
   os << '\n';
   for (size_t i = 0; i < kTeamTopicCount; ++i) {
     const auto& c = dds_stats_.by_topic[i];
-    os << "  " << kTopicQos[i].name << ": sent " << c.samples_sent << " / " << c.bytes_sent << " B, received "
+    os << "  " << team_topics()[i].name << ": sent " << c.samples_sent << " / " << c.bytes_sent << " B, received "
        << c.samples_received << " / " << c.bytes_received << " B\n";
   }
   return os.str();

@@ -6,19 +6,8 @@
 // sent_ns, seq, payload = encode_message() bytes}. One instance per sender,
 // so history depths below are per robot.
 //
-// QoS per topic (writer history = what a late joiner gets for transient-local):
-//
-// | topic            | messages                         | reliability | durability      | history (wr/rd) |
-// |------------------|----------------------------------|-------------|-----------------|-----------------|
-// | dvlc_mission     | MissionMsg, TerminationMsg       | reliable    | transient-local | keep-last 8/16  |
-// | dvlc_allocation  | proposal, review, accepted       | reliable    | transient-local | keep-last 32/64 |
-// | dvlc_assistance  | request, accept, done            | reliable    | transient-local | keep-last 32/64 |
-// | dvlc_goal        | GoalMsg (the claimed goal)       | reliable    | transient-local | keep-last 1/4   |
-// | dvlc_statements  | DiscoveryMsg, SceneMsg           | reliable    | transient-local | keep-last 256   |
-// | dvlc_map         | MapDeltaMsg (zlib inside)        | reliable    | volatile        | keep-last 64/256|
-// | dvlc_candidates  | CandidatesMsg                    | reliable    | volatile        | keep-last 4/8   |
-// | dvlc_state       | RobotStateMsg                    | best-effort | volatile        | keep-last 1/1   |
-// | dvlc_presence    | (link internal, kind 255)        | reliable    | transient-local | keep-last 1/1   |
+// QoS per topic: the table in onboard/team/team_topics.hpp (TeamTopicSpec:
+// reliability, durability, writer/reader keep-last depth), one per TeamTopic.
 //
 // Reliable keep-last means: every sample arrives unless the writer has
 // published `depth` newer ones of its own on that topic before the reader
@@ -52,11 +41,10 @@
 
 #include "hal/clock.hpp"
 #include "onboard/team/team_link.hpp"
+#include "onboard/team/team_topics.hpp"
 
 namespace dvlc::onboard {
 
-enum class TeamTopic : uint8_t { Mission, Allocation, Assistance, Goal, Statements, Map, Candidates, State, Presence };
-inline constexpr size_t kTeamTopicCount = 9;
 inline constexpr uint8_t kPresenceKind = 255;
 // Serialized Packet size without payload: 4 encapsulation + 28 header bytes;
 // Cyclone pads the whole to a multiple of 4.
@@ -64,9 +52,6 @@ inline constexpr uint32_t kPacketOverhead = 32;
 inline constexpr uint32_t packet_wire_size(size_t payload) {
   return kPacketOverhead + ((static_cast<uint32_t>(payload) + 3u) & ~3u);
 }
-
-const char* topic_name(TeamTopic t);  // "dvlc_mission", ...
-TeamTopic topic_of(const TeamMessage& m);
 
 struct DdsTeamLinkConfig {
   int domain_id = 0;

@@ -5,7 +5,7 @@
 namespace dvlc::onboard {
 
 MemoryTeamBus::MemoryTeamBus(const hal::Clock& clock, hal::Duration latency, double loss, uint64_t seed)
-    : clock_(clock), latency_(latency), loss_(loss), rng_(seed) {}
+    : clock_(clock), latency_(latency), loss_(PacketLossConfig{.packet_loss = loss}, seed) {}
 
 int MemoryTeamBus::slot(int robot) const {
   const auto it = std::find(members_.begin(), members_.end(), robot);
@@ -23,6 +23,7 @@ void MemoryTeamBus::set_down(int robot, bool down) {
   down_.erase(std::remove(down_.begin(), down_.end(), robot), down_.end());
   if (down) down_.push_back(robot);
   if (down) {
+    loss_.forget(robot);
     const int s = slot(robot);
     if (s >= 0) queues_[s].clear();
   }
@@ -32,16 +33,12 @@ void MemoryTeamBus::post(int sender, TeamMessage msg, uint32_t wire_bytes) {
   const int s = slot(sender);
   if (s < 0 || std::find(down_.begin(), down_.end(), sender) != down_.end()) return;
   Envelope env{sender, ++seq_[s], clock_.now(), wire_bytes, std::move(msg)};
+  const TeamTopic topic = topic_of(env.body);
   for (size_t i = 0; i < members_.size(); ++i) {
     if (static_cast<int>(i) == s) continue;
     if (std::find(down_.begin(), down_.end(), members_[i]) != down_.end()) continue;
-    // One draw per receiver, whatever the loss rate, so runs stay comparable.
-    const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng_);
-    if (u < loss_) {
-      ++dropped_;
-      continue;
-    }
-    queues_[i].push_back({env.sent + latency_, env});
+    const auto o = loss_.offer(sender, members_[i], topic, wire_bytes, env.sent, latency_);
+    if (o.delivered) queues_[i].emplace(o.due, env);
   }
 }
 
@@ -49,9 +46,9 @@ std::optional<Envelope> MemoryTeamBus::take(int receiver) {
   const int s = slot(receiver);
   if (s < 0) return std::nullopt;
   auto& q = queues_[s];
-  if (q.empty() || q.front().due > clock_.now()) return std::nullopt;
-  Envelope e = std::move(q.front().env);
-  q.pop_front();
+  if (q.empty() || q.begin()->first > clock_.now()) return std::nullopt;
+  Envelope e = std::move(q.begin()->second);
+  q.erase(q.begin());
   return e;
 }
 

@@ -1,45 +1,49 @@
 #pragma once
 // The in-process team bus: every robot's MemoryTeamLink is attached to one
-// MemoryTeamBus; a message reaches the others after `latency`, or is lost
-// with probability `loss` (deterministic for a seed). Time from the injected
-// clock.
+// MemoryTeamBus; a message reaches the others after `latency`. Loss is that
+// of PacketLossModel (packet_loss_model.hpp): packet loss `loss` as Cyclone
+// DDS turns it into delay (reliable topics, retransmitted, in order per
+// sender and topic) or loss (best-effort state), and, separately, message
+// drop on every topic (set_drop). Deterministic for a seed; time from the
+// injected clock.
 #include <cstdint>
-#include <deque>
+#include <map>
 #include <memory>
-#include <random>
 #include <vector>
 
 #include "hal/clock.hpp"
+#include "onboard/team/packet_loss_model.hpp"
 #include "onboard/team/team_link.hpp"
 
 namespace dvlc::onboard {
 
 class MemoryTeamBus {
  public:
+  // loss: packet loss probability (PacketLossConfig::packet_loss).
   MemoryTeamBus(const hal::Clock& clock, hal::Duration latency, double loss, uint64_t seed);
   void attach(int robot);
   void post(int sender, TeamMessage msg, uint32_t wire_bytes);
   std::optional<Envelope> take(int receiver);
   void set_latency(hal::Duration d) { latency_ = d; }
-  void set_loss(double p) { loss_ = p; }
+  void set_loss(double p) { loss_.set_packet_loss(p); }   // packet loss (transport)
+  void set_drop(double p) { loss_.set_message_drop(p); }  // message drop, every topic
+  void set_retransmit_interval(hal::Duration d) { loss_.set_retransmit_interval(d); }
   // A robot that is down neither sends nor receives.
   void set_down(int robot, bool down);
-  uint64_t dropped() const { return dropped_; }
+  // Messages (x receivers) never delivered: best-effort lost, given up, dropped.
+  uint64_t dropped() const { return loss_.stats().dropped(); }
+  const PacketLossStats& loss_stats() const { return loss_.stats(); }
+  const PacketLossConfig& loss_config() const { return loss_.config(); }
 
  private:
-  struct Pending {
-    hal::Time due;
-    Envelope env;
-  };
   const hal::Clock& clock_;
   hal::Duration latency_;
-  double loss_;
-  std::mt19937_64 rng_;
+  PacketLossModel loss_;
   std::vector<int> members_;
   std::vector<int> down_;
-  std::vector<std::deque<Pending>> queues_;  // by member slot
+  // By member slot, by due time (equal times in posting order).
+  std::vector<std::multimap<hal::Time, Envelope>> queues_;
   std::vector<uint64_t> seq_;
-  uint64_t dropped_ = 0;
   int slot(int robot) const;
 };
 

@@ -72,7 +72,7 @@ void add_options(CLI::App* c, RunArgs& a) {
   c->add_option("--http-latency", a.opt.http_latency_s,
                 "hand HTTP replies out after this many sim seconds (deterministic); default: measured latency");
   c->add_option("--link-latency", a.opt.link_latency_s, "team link latency (s)");
-  c->add_option("--link-loss", a.opt.link_loss, "team message loss probability");
+  c->add_option("--link-loss", a.opt.link_loss, "team packet loss probability (reliable topics retransmitted, as over DDS)");
   c->add_flag("--no-capability-awareness", a.opt.ablations.no_capability_awareness, "ablation");
   c->add_flag("--text-only", a.opt.ablations.text_only, "ablation: no images to the reasoner");
   c->add_option("--budget", a.budget_s, "sim-time budget (s); default: the scenario's budget_s");

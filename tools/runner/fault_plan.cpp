@@ -15,7 +15,7 @@ constexpr int kDefaultSensorVictim = 0;
 
 const std::map<std::string, FaultKind>& kinds() {
   static const std::map<std::string, FaultKind> k = {
-      {"none", FaultKind::None},           {"loss", FaultKind::Loss},
+      {"none", FaultKind::None},           {"loss", FaultKind::Loss},           {"drop", FaultKind::Drop},
       {"latency", FaultKind::Latency},     {"kill", FaultKind::Kill},
       {"restart", FaultKind::Restart},     {"vlm_malformed", FaultKind::VlmMalformed},
       {"vlm_timeout", FaultKind::VlmTimeout}, {"vlm_outage", FaultKind::VlmOutage},
@@ -51,7 +51,7 @@ Parts split(const std::string& arg) {
 }  // namespace
 
 std::string fault_forms() {
-  return "none, loss:P, latency:S, kill:R[@T], restart:R[@T[+D]], vlm_malformed:P, vlm_timeout:P, "
+  return "none, loss:P, drop:P, latency:S, kill:R[@T], restart:R[@T[+D]], vlm_malformed:P, vlm_timeout:P, "
          "vlm_outage:S[@T], lidar_dropout:S[@T][/R], black_camera[:R], door_retry[:N], can_bus_off[@T], "
          "drive_fault[@T]";
 }
@@ -103,6 +103,7 @@ std::optional<FaultPlan> parse_fault(const std::string& spec, std::string* err) 
       if (has_main) return fail("takes no argument but @T");
       break;
     case FaultKind::Loss:
+    case FaultKind::Drop:
     case FaultKind::VlmMalformed:
     case FaultKind::VlmTimeout:
       if (!has_main || v < 0 || v > 1) return fail("needs a probability in [0, 1]");
@@ -141,7 +142,7 @@ std::optional<FaultPlan> parse_fault(const std::string& spec, std::string* err) 
 }
 
 std::vector<std::string> default_fault_matrix() {
-  return {"none",        "loss:0.1",          "loss:0.3",        "loss:0.5",           "latency:0.5",
+  return {"none",        "loss:0.1",          "loss:0.3",        "loss:0.5",           "drop:0.3", "latency:0.5",
           "kill:1",      "restart:1",         "vlm_malformed:0.2", "vlm_timeout:0.1",  "vlm_outage:60",
           "lidar_dropout:5", "black_camera:0", "door_retry:2",    "can_bus_off",        "drive_fault"};
 }
@@ -150,8 +151,11 @@ std::string expected_behaviour(const FaultPlan& f) {
   switch (f.kind) {
     case FaultKind::None: return "the reference run";
     case FaultKind::Loss:
-      return "success; state, goals and candidates are periodic so the team converges; discoveries are repaired "
-             "when a teammate that was presumed lost is heard again";
+      return "success; reliable messages arrive late (retransmitted, in order), only state messages are lost; "
+             "any message heard keeps a teammate alive, so none is presumed lost";
+    case FaultKind::Drop:
+      return "success at 30 %: state, goals and candidates are periodic so the team converges; a job or "
+             "discovery whose message vanished is repaired when the teammate is heard again";
     case FaultKind::Latency: return "success; goal conflicts resolved a little later, times close to the reference";
     case FaultKind::Kill:
       return "teammates mark it lost within 3 s of sim time (teammate_silence_s), drop its goal, re-request work it "

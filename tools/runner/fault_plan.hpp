@@ -3,7 +3,10 @@
 // parsed from NAME[:ARG] (`dvlc run --fault`, `dvlc faults`). Times are sim
 // seconds from the start of the mission; robot ids are the team file's.
 //
-//   loss:P              team messages lost with probability P (every receiver draws)
+//   loss:P              team packets lost with probability P, as Cyclone DDS sees it:
+//                       reliable topics retransmitted (late, in order), state lost
+//   drop:P              team messages dropped with probability P on every topic
+//                       (application level: harsher than any reliable transport)
 //   latency:S           S seconds of extra team-link latency
 //   kill:R[@T]          robot R's agent halted and its link silenced at T
 //   restart:R[@T[+D]]   robot R down at T for D seconds, then a fresh agent
@@ -24,6 +27,7 @@ namespace dvlc::tools {
 enum class FaultKind {
   None,
   Loss,
+  Drop,
   Latency,
   Kill,
   Restart,
@@ -40,7 +44,7 @@ enum class FaultKind {
 struct FaultPlan {
   FaultKind kind = FaultKind::None;
   std::string spec;         // as given, e.g. "loss:0.3"
-  double probability = 0;   // loss, vlm_malformed, vlm_timeout
+  double probability = 0;   // loss, drop, vlm_malformed, vlm_timeout
   double seconds = 0;       // latency, outage and dropout length, restart downtime
   double at_s = -1;         // when the fault strikes (< 0: the kind's default)
   int robot = -1;           // victim (< 0: the kind's default)

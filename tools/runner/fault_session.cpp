@@ -73,6 +73,7 @@ void FaultSession::configure_world(sim::WorldOptions& w) const {
 
 void FaultSession::configure_bus(onboard::MemoryTeamBus& bus, double base_latency_s) const {
   if (plan_.kind == FaultKind::Loss) bus.set_loss(plan_.probability);
+  if (plan_.kind == FaultKind::Drop) bus.set_drop(plan_.probability);
   if (plan_.kind == FaultKind::Latency) bus.set_latency(hal::from_seconds(base_latency_s + plan_.seconds));
 }
 
@@ -134,7 +135,8 @@ void FaultSession::step(double t, const TeamControl& control) {
 }
 
 json FaultSession::report(const json& timeline, const sim::Scenario& sc, const sim::World& world,
-                          const std::map<int, const onboard::Agent*>& agents, uint64_t bus_dropped) const {
+                          const std::map<int, const onboard::Agent*>& agents,
+                          const onboard::MemoryTeamBus& bus) const {
   json f;
   f["spec"] = plan_.spec;
   f["name"] = plan_.name();
@@ -144,8 +146,20 @@ json FaultSession::report(const json& timeline, const sim::Scenario& sc, const s
   const auto k = plan_.kind;
   const std::string victim = fmt::format("robot {}", plan_.robot);
 
-  if (k == FaultKind::Loss || k == FaultKind::Latency) {
-    injected["messages_dropped"] = bus_dropped;
+  if (k == FaultKind::Loss || k == FaultKind::Drop || k == FaultKind::Latency) {
+    const auto& ls = bus.loss_stats();
+    injected["messages_dropped"] = ls.dropped();  // never delivered, per receiver
+    injected["messages_offered"] = ls.offered;
+    if (k == FaultKind::Loss) {
+      injected["packets_lost"] = ls.packets_lost;
+      injected["retransmissions"] = ls.retransmissions;
+      injected["messages_delayed"] = ls.delayed;
+      injected["state_messages_lost"] = ls.best_effort_lost;
+      injected["reliable_given_up"] = ls.gave_up;
+      injected["mean_extra_delay_s"] = std::round(ls.mean_extra_delay_s() * 1000.0) / 1000.0;
+      injected["max_extra_delay_s"] = std::round(ls.max_extra_delay_s * 1000.0) / 1000.0;
+      injected["retransmit_interval_s"] = hal::to_seconds(bus.loss_config().retransmit_interval);
+    }
     int spurious = 0;
     for (const auto& e : timeline) spurious += is(e, "teammate_lost");
     injected["teammates_presumed_lost"] = spurious;

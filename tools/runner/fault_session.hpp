@@ -56,7 +56,8 @@ class FaultSession {
 
   // The report's "fault" section, from the timeline and the agents at the end.
   nlohmann::json report(const nlohmann::json& timeline, const sim::Scenario& sc, const sim::World& world,
-                        const std::map<int, const onboard::Agent*>& agents, uint64_t bus_dropped) const;
+                        const std::map<int, const onboard::Agent*>& agents,
+                        const onboard::MemoryTeamBus& bus) const;
 
  private:
   FaultPlan plan_;

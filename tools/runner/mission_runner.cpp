@@ -271,7 +271,7 @@ Report run_mission(const RunOptions& opt) {
   if (faults) {
     std::map<int, const onboard::Agent*> agents;
     for (auto& m : team) agents[m.robot->config().id] = m.agent.get();
-    r["fault"] = faults->report(r["timeline"], sc, world, agents, bus.dropped());
+    r["fault"] = faults->report(r["timeline"], sc, world, agents, bus);
   }
 
   if (gif) gif->close();

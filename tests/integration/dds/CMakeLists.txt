@@ -9,6 +9,10 @@ target_compile_definitions(dds_teammate PRIVATE ${_dds_xml})
 dvlc_test(NAME test_dds_team_link SOURCES test_dds_team_link.cpp DEPS dvlc_onboard_team dvlc_team_idl LABELS integration TIMEOUT 60)
 target_compile_definitions(test_dds_team_link PRIVATE ${_dds_xml})
 
+# The bus's packet-loss model against Cyclone's XmitLossiness (domains 86/87, one on the wire).
+dvlc_test(NAME test_dds_packet_loss SOURCES test_dds_packet_loss.cpp DEPS dvlc_onboard_team LABELS integration TIMEOUT 60)
+target_compile_definitions(test_dds_packet_loss PRIVATE ${_dds_xml})
+
 dvlc_test(NAME test_dds_multiprocess SOURCES test_dds_multiprocess.cpp DEPS dvlc_onboard_team
           LABELS multiprocess TIMEOUT 90)
 target_compile_definitions(test_dds_multiprocess PRIVATE ${_dds_xml} DDS_TEAMMATE_BIN="$<TARGET_FILE:dds_teammate>")

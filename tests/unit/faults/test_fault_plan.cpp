@@ -24,6 +24,12 @@ TEST(FaultPlan, ParsesEveryForm) {
   ASSERT_TRUE(f) << err;
   EXPECT_EQ(f->kind, FaultKind::Loss);
   EXPECT_DOUBLE_EQ(f->probability, 0.3);
+  f = parse_fault("drop:0.25", &err);
+  ASSERT_TRUE(f) << err;
+  EXPECT_EQ(f->kind, FaultKind::Drop);
+  EXPECT_EQ(f->name(), "drop");
+  EXPECT_DOUBLE_EQ(f->probability, 0.25);
+  EXPECT_FALSE(parse_fault("drop", &err)) << "drop needs a probability";
 
   f = parse_fault("restart:2@55+12", &err);
   ASSERT_TRUE(f) << err;
