@@ -113,7 +113,10 @@ void Agent::tick() {
   }
   actuators_tick();  // a faulted body commands nothing (agent_actuators.cpp)
   motion_.set_speed_factor(hal_.lidar ? scan_watchdog_.speed_factor(now_s()) : 1.0);
-  if (!immobile()) motion_.update(mapper_->grid(), pose_, now_s());
+  if (!immobile()) {
+    motion_.update(mapper_->grid(), pose_, now_s());
+    for (const auto& c : motion_.take_contacts()) mapper_->mark_obstacle(c);  // felt, not seen
+  }
   if (phase_ == Phase::Allocating) allocation_tick();
   if (phase_ != Phase::Running) {
     // Heard while waiting: a restarted robot is noticed and brought up to date.

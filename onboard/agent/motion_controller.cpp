@@ -21,7 +21,7 @@ double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y);
 }  // namespace
 
 MotionController::MotionController(const AgentConfig& cfg, hal::RobotHal& hal)
-    : cfg_(cfg), hal_(hal), astar_(cfg.astar) {
+    : cfg_(cfg), hal_(hal), astar_(cfg.astar), stall_(cfg.local.radius) {
   local_ = hal.flight ? make_drone_planner(cfg.local) : make_base_follower(cfg.local);
 }
 
@@ -66,6 +66,9 @@ bool MotionController::go_to(const GridMap& map, const hal::Pose& pose, hal::Vec
 
 void MotionController::stop() {
   goal_.reset();
+  commanded_ = {};
+  stall_.reset();
+  back_off_until_ = -1;
   local_->clear();
   if (hal_.flight) hal_.flight->hover();
   if (hal_.base) hal_.base->stop();
@@ -79,11 +82,13 @@ void MotionController::command(const VelocityCommand& c, const hal::Pose& pose) 
     const double lookahead = 0.5;
     if (!cfg_.geofence.contains({pose.x + vx * lookahead, pose.y + vy * lookahead})) vx = vy = 0;
     hal_.flight->command(vx, vy, 0.0, 0.0);
+    commanded_ = {vx, vy};
   } else if (hal_.base) {
     double v = c.v * speed_factor_;
     const hal::Vec2 ahead{pose.x + std::cos(pose.yaw) * v * 0.5, pose.y + std::sin(pose.yaw) * v * 0.5};
     if (!cfg_.geofence.contains(ahead)) v = 0;
     hal_.base->command(v, c.omega * speed_factor_);
+    commanded_ = {v * std::cos(pose.yaw), v * std::sin(pose.yaw)};
   }
 }
 
@@ -116,7 +121,33 @@ VelocityCommand MotionController::escape(const GridMap& map, const hal::Pose& po
   return v;
 }
 
+// An occupied cell within touching distance of the body, in the half-plane
+// of `dir` (unit)?
+bool MotionController::mapped_obstacle_towards(const GridMap& map, const hal::Pose& pose, hal::Vec2 dir) const {
+  const double reach = cfg_.local.radius + 1.5 * map.resolution();
+  const CellIndex lo = map.to_cell(pose.x - reach, pose.y - reach), hi = map.to_cell(pose.x + reach, pose.y + reach);
+  for (int y = lo.y; y <= hi.y; ++y)
+    for (int x = lo.x; x <= hi.x; ++x) {
+      if (map.at({x, y}) != Cell::Occupied) continue;
+      const hal::Vec2 w = map.to_world({x, y});
+      const double dx = w.x - pose.x, dy = w.y - pose.y;
+      if (dx * dx + dy * dy <= reach * reach && dx * dir.x + dy * dir.y > 0) return true;
+    }
+  return false;
+}
+
+// Straight away from the last contact, slowly (a base reverses or drives on,
+// whichever points away from it), before the planner tries again.
+void MotionController::back_off(const hal::Pose& pose) {
+  VelocityCommand c;
+  c.vx = 0.25 * away_.x;
+  c.vy = 0.25 * away_.y;
+  c.v = std::cos(pose.yaw) * away_.x + std::sin(pose.yaw) * away_.y < 0 ? -0.15 : 0.15;
+  command(c, pose);
+}
+
 bool MotionController::face(const hal::Pose& pose, double yaw, double tolerance) {
+  commanded_ = {};  // turning in place: nothing to stall against
   const double e = wrap(yaw - pose.yaw);
   if (std::fabs(e) < tolerance) {
     if (hal_.base) hal_.base->command(0, 0);
@@ -139,6 +170,7 @@ MotionStatus MotionController::update(const GridMap& map, const hal::Pose& pose,
     // Held: no command but zero, and the stuck and replan clocks wait too.
     if (hal_.flight) hal_.flight->hover();
     if (hal_.base) hal_.base->command(0, 0);
+    commanded_ = {};
     stuck_since_ = t_s;
     stuck_ref_ = {pose.x, pose.y};
     return status_;
@@ -147,6 +179,25 @@ MotionStatus MotionController::update(const GridMap& map, const hal::Pose& pose,
   if (dist({pose.x, pose.y}, *goal_) <= tolerance_) {
     stop();
     status_ = MotionStatus::Arrived;
+    return status_;
+  }
+  if (const auto contact = stall_.feed(t_s, {pose.x, pose.y}, commanded_)) {
+    ++stats_.stalls;
+    const double n = std::max(1e-9, dist(*contact, {pose.x, pose.y}));
+    away_ = {(pose.x - contact->x) / n, (pose.y - contact->y) / n};
+    back_off_until_ = t_s + 0.6;
+    // A mapped obstacle within touching distance on that side explains the
+    // stall (the grid rounds a wall end by up to half a cell): backing off is
+    // enough. Nothing mapped there: something the LiDAR does not see, which
+    // goes on the map where the body pushed.
+    const bool explained = mapped_obstacle_towards(map, pose, {-away_.x, -away_.y});
+    trace(cfg_.self.id, t_s, "stalled at (%.1f, %.1f) pushing towards (%.2f, %.2f)%s", pose.x, pose.y, contact->x,
+          contact->y, explained ? ": a mapped obstacle" : ": unmapped, marked");
+    if (!explained) contacts_.push_back(*contact);
+  }
+  if (t_s < back_off_until_) {
+    back_off(pose);
+    last_plan_t_ = -1e9;  // a new route, with the contact on the map, once clear
     return status_;
   }
   if (stuck_since_ < 0 || dist({pose.x, pose.y}, stuck_ref_) > kStuckDistance) {

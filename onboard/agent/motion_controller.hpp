@@ -3,10 +3,13 @@
 // body's local planner for each control step, commands through the HAL.
 // Replans as the map grows; reports arrival or failure.
 #include <memory>
+#include <utility>
 #include <optional>
+#include <vector>
 
 #include "hal/robot_hal.hpp"
 #include "onboard/agent/agent_config.hpp"
+#include "onboard/agent/stall_detector.hpp"
 #include "onboard/planning/astar.hpp"
 #include "onboard/planning/local_planner.hpp"
 
@@ -15,7 +18,7 @@ namespace dvlc::onboard {
 enum class MotionStatus { Idle, Moving, Arrived, Failed };
 
 struct MotionStats {
-  uint64_t plans = 0, plan_failures = 0, blocked = 0;
+  uint64_t plans = 0, plan_failures = 0, blocked = 0, stalls = 0;
   double distance_m = 0;
 };
 
@@ -37,9 +40,14 @@ class MotionController {
   const MotionStats& stats() const { return stats_; }
   // Path length of a route from pose to goal on the map (m), or nothing.
   std::optional<double> route_length(const GridMap& map, hal::Vec2 from, hal::Vec2 to);
+  // Where the body pushed against something it could not pass (see
+  // StallDetector) since the last call: for the map to mark as obstacles.
+  std::vector<hal::Vec2> take_contacts() { return std::exchange(contacts_, {}); }
 
  private:
   void command(const VelocityCommand& c, const hal::Pose& pose);
+  void back_off(const hal::Pose& pose);
+  bool mapped_obstacle_towards(const GridMap& map, const hal::Pose& pose, hal::Vec2 dir) const;
   VelocityCommand escape(const GridMap& map, const hal::Pose& pose) const;
   bool replan(const GridMap& map, const hal::Pose& pose);
 
@@ -59,6 +67,11 @@ class MotionController {
   double stuck_since_ = -1;
   hal::Vec2 stuck_ref_;
   MotionStats stats_;
+  StallDetector stall_;
+  hal::Vec2 commanded_;                // world-frame velocity of the last command
+  std::vector<hal::Vec2> contacts_;
+  hal::Vec2 away_;                     // unit vector from the last contact
+  double back_off_until_ = -1;
 };
 
 }  // namespace dvlc::onboard

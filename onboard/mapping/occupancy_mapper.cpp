@@ -388,15 +388,32 @@ void OccupancyMapper::clear_disc(hal::Vec2 centre, double radius) {
       const hal::Vec2 w = g.to_world({x, y});
       if (std::hypot(w.x - centre.x, w.y - centre.y) > radius) continue;
       const size_t i = g.index({x, y});
-      for (int lvl = 0; lvl < m.nz; ++lvl) m.tree.setNodeValue(m.key_of(i, lvl), m.min_log, true);
+      // One free observation, not a clamped one: a leaf that stood there
+      // for many sweeps is gone at once, and anything that is really there
+      // (the jamb, a wall end next to a doorway) is occupied again at its
+      // next LiDAR hit.
+      for (int lvl = 0; lvl < m.nz; ++lvl) m.tree.setNodeValue(m.key_of(i, lvl), m.miss_log, true);
       m.known[i] = m.all_levels();
-      m.sat[i] = m.all_levels();
+      m.sat[i] = 0;
       m.occ[i] = 0;
       if (m.team[i] == Cell::Occupied) m.team[i] = Cell::Unknown;
       m.project(i);
       m.grid.cells()[i] = Impl::merge(m.own[i], m.team[i]);
     }
   }
+}
+
+void OccupancyMapper::mark_obstacle(hal::Vec2 p) {
+  Impl& m = *impl_;
+  const CellIndex c = m.grid.to_cell(p.x, p.y);
+  if (!m.grid.in_bounds(c)) return;
+  const size_t i = m.grid.index(c);
+  for (int lvl = 0; lvl < m.nz; ++lvl) m.tree.setNodeValue(m.key_of(i, lvl), 2 * m.hit_log, true);
+  m.known[i] = m.all_levels();
+  m.occ[i] = m.all_levels();
+  m.sat[i] = 0;
+  m.project(i);
+  m.grid.cells()[i] = Impl::merge(m.own[i], m.team[i]);
 }
 
 size_t OccupancyMapper::memory_bytes() const {

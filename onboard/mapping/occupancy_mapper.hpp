@@ -50,6 +50,10 @@ class OccupancyMapper {
   const GridMap& grid() const;
   // Marks a disc as free (the robot's own footprint; a door just opened).
   void clear_disc(hal::Vec2 centre, double radius);
+  // An obstacle found by touch (the body stalled against it): the cell holding
+  // p is occupied at every level of the band, as if the LiDAR had hit it
+  // twice there; rays seeing it free at a level clear that level.
+  void mark_obstacle(hal::Vec2 p);
   size_t memory_bytes() const;
   const MapperStats& stats() const;
   // Own observations only (what take_delta reports), before fusion.

@@ -26,14 +26,21 @@ void BasePathFollower::clear() {
 
 bool BasePathFollower::way_blocked(const GridMap& map, hal::Vec2 p, hal::Vec2 target, double check_dist) const {
   const double step = 0.5 * map.resolution();
+  // A base that already stands closer to a mapped obstacle than its radius
+  // (the cells are coarse: the body itself is clear, or it would not be
+  // there; e.g. right beside a door leaf it has just pulled open) may move
+  // wherever it gets no closer than it is now; with the full radius every
+  // way out would count as blocked and it would never leave.
+  const double here = clearance_within(map, p, cfg_.radius);
+  const double r = here < cfg_.radius ? std::max(0.0, here - 0.5 * map.resolution()) : cfg_.radius;
   const double s0 = route_.progress(), s1 = std::min(route_.length(), s0 + check_dist);
   for (double s = s0; s <= s1 + 1e-9; s += step)
-    if (occupied_near(map, route_.at(s), cfg_.radius)) return true;
+    if (occupied_near(map, route_.at(s), r)) return true;
   const double len = std::hypot(target.x - p.x, target.y - p.y);
   const double l = std::min(len, check_dist);
   for (double s = 0; s <= l + 1e-9 && len > 1e-9; s += step) {
     const hal::Vec2 q{p.x + (target.x - p.x) * s / len, p.y + (target.y - p.y) * s / len};
-    if (occupied_near(map, q, cfg_.radius)) return true;
+    if (occupied_near(map, q, r)) return true;
   }
   return false;
 }

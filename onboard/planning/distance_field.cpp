@@ -68,6 +68,18 @@ bool occupied_near(const GridMap& map, hal::Vec2 p, double r) {
   return false;
 }
 
+double clearance_within(const GridMap& map, hal::Vec2 p, double r) {
+  const CellIndex lo = map.to_cell(p.x - r, p.y - r), hi = map.to_cell(p.x + r, p.y + r);
+  double best2 = r * r;
+  for (int y = std::max(0, lo.y); y <= std::min(map.height() - 1, hi.y); ++y)
+    for (int x = std::max(0, lo.x); x <= std::min(map.width() - 1, hi.x); ++x) {
+      if (map.cells()[map.index({x, y})] != Cell::Occupied) continue;
+      const hal::Vec2 c = map.to_world({x, y});
+      best2 = std::min(best2, (c.x - p.x) * (c.x - p.x) + (c.y - p.y) * (c.y - p.y));
+    }
+  return std::sqrt(best2);
+}
+
 void DistanceField::build(const GridMap& map, bool unknown_is_occupied) {
   build_window(map, {0, 0}, map.width(), map.height(), unknown_is_occupied);
 }

@@ -51,6 +51,9 @@ class DistanceField {
 // Is any occupied cell centre of the map within r of p (cells outside the map
 // do not count)?
 bool occupied_near(const GridMap& map, hal::Vec2 p, double r);
+// Distance from p to the nearest occupied cell centre of the map, searched
+// within r; r when there is none that close.
+double clearance_within(const GridMap& map, hal::Vec2 p, double r);
 
 // Squared Euclidean distance transform of a binary grid (true = feature), in
 // cells squared; 1e20 where no feature exists. Exposed for tests.

@@ -10,3 +10,9 @@ dvlc_test(NAME test_decision_cycle_meter
   DEPS dvlc_onboard_agent
   LABELS unit
   TIMEOUT 60)
+# Stall detection: commanded to move, not moving (the contact's side).
+dvlc_test(NAME test_stall_detector
+  SOURCES test_stall_detector.cpp
+  DEPS dvlc_onboard_agent
+  LABELS unit
+  TIMEOUT 30)

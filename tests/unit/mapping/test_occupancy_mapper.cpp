@@ -119,6 +119,37 @@ TEST(OccupancyMapper, FusionRules) {
   EXPECT_FALSE(a.take_delta().rle.empty());
 }
 
+// A door opened: the disc is cleared, but a wall end inside it that the LiDAR
+// still hits is an obstacle again at the next sweep (a clamped-free clear
+// kept it free for good and a base drove into it for 800 s).
+TEST(OccupancyMapper, ClearedDiscIsReoccupiedByTheNextHit) {
+  MapperConfig cfg;
+  cfg.point_stride = 1;
+  OccupancyMapper m(spec10x10(), cfg);
+  for (int i = 0; i < 30; ++i) m.insert_scan(wall_scan(2.05, 5.03), {2.05, 5.05, 0.5, 0.0});  // clamped occupied
+  ASSERT_EQ(m.grid().at({50, 50}), Cell::Occupied);
+  m.clear_disc(m.grid().to_world({50, 50}), 0.3);
+  EXPECT_EQ(m.grid().at({50, 50}), Cell::Free);
+  m.insert_scan(wall_scan(2.05, 5.03), {2.05, 5.05, 0.5, 0.0});
+  EXPECT_EQ(m.grid().at({50, 50}), Cell::Occupied);
+}
+
+// An obstacle felt by the body goes on the map as occupied, and out in the
+// delta to the teammates.
+TEST(OccupancyMapper, MarkedObstacleIsOccupiedAndShared) {
+  MapperConfig cfg;
+  cfg.point_stride = 1;
+  OccupancyMapper m(spec10x10(), cfg);
+  m.insert_scan(wall_scan(2.05, 5.03), {2.05, 5.05, 0.5, 0.0});
+  (void)m.take_delta();
+  ASSERT_EQ(m.grid().at({35, 50}), Cell::Free);
+  m.mark_obstacle(m.grid().to_world({35, 50}));
+  EXPECT_EQ(m.grid().at({35, 50}), Cell::Occupied);
+  EXPECT_EQ(m.own_at({35, 50}), Cell::Occupied);
+  EXPECT_FALSE(m.take_delta().rle.empty());
+  m.mark_obstacle({-5.0, 3.0});  // off the map: ignored
+}
+
 TEST(OccupancyMapper, HouseScanMapsTheHall) {
   const GridMap truth = testing::house_truth();
   OccupancyMapper m(truth.spec(), MapperConfig{});

@@ -145,3 +145,23 @@ TEST(BaseFollower, FollowsAstarRouteThroughDoorwayWithoutFalseBlocks) {
   }
   EXPECT_TRUE(done);
 }
+
+// A base left closer to a wall end than its radius (after pulling a door
+// open beside it) drives off along a route leading away: with the full
+// radius every step counted as blocked and it stood there for good. Moving
+// closer to the wall is still blocked.
+TEST(BaseFollower, LeavesAWallItStandsTooCloseTo) {
+  GridMap m = free_map();
+  for (int x = 0; x < 100; ++x) m.cells()[m.index({x, 50})] = Cell::Occupied;  // wall along y = 5.05
+  LocalPlannerConfig cfg;
+  cfg.radius = 0.35;
+  auto f = make_base_follower(cfg);
+  const hal::Pose near_wall{5.05, 4.80, 0, -M_PI / 2};  // 0.25 m from the wall cells, facing away
+  f->set_path({{5.05, 4.80}, {5.05, 2.0}});
+  const auto away = f->step(m, near_wall, {}, 0.0);
+  EXPECT_FALSE(away.blocked);
+  EXPECT_GT(away.v, 0.0);
+  auto g = make_base_follower(cfg);
+  g->set_path({{5.05, 4.80}, {5.05, 4.90}, {2.0, 4.90}});  // along the wall, closer to it
+  EXPECT_TRUE(g->step(m, {5.05, 4.80, 0, M_PI / 2}, {}, 0.0).blocked);
+}
