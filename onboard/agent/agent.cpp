@@ -295,8 +295,7 @@ void Agent::broadcast_periodic() {
   // Checked every tick, so a silent teammate is presumed lost right at teammate_silence_s.
   for (auto& [id, m] : team_)
     if (m.heard_s >= 0 && t - m.heard_s > cfg_.teammate_silence_s && !m.lost) {
-      m.lost = true;
-      m.goal.reset();
+      m.lost = true;  // its goal is ignored while lost, and used again if it is heard again
       history_.add(cfg_.self.id, "lost contact with robot " + std::to_string(id));
       emit(AgentEventKind::TeammateLost, "robot " + std::to_string(id), {m.pose.x, m.pose.y});
     }

@@ -100,6 +100,14 @@ void Agent::on_assist_request(int from, const AssistRequestMsg& m) {
   if (d->state == DoorState::Seen) d->state = DoorState::Requested;
   const bool capable =
       ((cfg_.self.can(m.capability) && hal_.arm) || cfg_.ablations.no_capability_awareness) && !immobile();
+  // Asked again for the job under way: the requester presumed this robot lost
+  // (its state messages lost) and released the job. Claim it again.
+  if (job_ && job_->kind == AssistJob::Kind::Door && job_->request_id == m.request_id && job_->requester == from) {
+    d->state = DoorState::Assigned;
+    d->helper = cfg_.self.id;
+    link_.publish(AssistAcceptMsg{m.request_id, from});
+    return;
+  }
   if (!capable || job_) return;
   // One helper: the preferred one if it is alive and able, else the lowest id.
   int chosen = -1;

@@ -152,10 +152,12 @@ std::string expected_behaviour(const FaultPlan& f) {
     case FaultKind::None: return "the reference run";
     case FaultKind::Loss:
       return "success; reliable messages arrive late (retransmitted, in order), only state messages are lost; "
-             "any message heard keeps a teammate alive, so none is presumed lost";
+             "any message heard keeps a teammate alive, so one is seldom presumed lost (a still one, whose only "
+             "traffic is state) and then heard again within a second";
     case FaultKind::Drop:
-      return "success at 30 %: state, goals and candidates are periodic so the team converges; a job or "
-             "discovery whose message vanished is repaired when the teammate is heard again";
+      return "success, slower: state and candidates are periodic so the team converges; a teammate presumed "
+             "lost is caught up when heard again and reclaims its door job; a discovery whose every copy vanished "
+             "can stay unknown to a robot";
     case FaultKind::Latency: return "success; goal conflicts resolved a little later, times close to the reference";
     case FaultKind::Kill:
       return "teammates mark it lost within 3 s of sim time (teammate_silence_s), drop its goal, re-request work it "

@@ -17,6 +17,13 @@ if(TARGET dvlc_runner)
     LABELS "integration;failsafe"
     TIMEOUT 240)
 endif()
+# A helper asked again for the door job it is doing (its requester presumed
+# it lost) claims it again (issue 9, message loss).
+dvlc_test(NAME test_loss_recovery
+  SOURCES test_loss_recovery.cpp
+  DEPS dvlc_security_world
+  LABELS integration
+  TIMEOUT 120)
 dvlc_test(NAME test_lidar_dropout
   SOURCES test_lidar_dropout.cpp
   DEPS dvlc_security_world
