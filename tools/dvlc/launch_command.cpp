@@ -18,7 +18,7 @@
 #include "drivers/can/steady_clock.hpp"
 #include "tools/dvlc/commands.hpp"
 #include "tools/dvlc/launch_plan.hpp"
-#include "tools/dvlc/operator_link.hpp"
+#include "tools/dvlc/fleet_operator_link.hpp"
 #include "tools/dvlc/process_group.hpp"
 #include "tools/dvlcd/operator_team_link.hpp"
 
@@ -102,10 +102,9 @@ int launch(const LaunchOptions& o, bool prepare_only) {
     stop(g_signal ? "signal" : "world did not start");
     return g_signal ? 130 : 1;
   }
-  drivers::SteadyClock clock;
-  std::unique_ptr<onboard::DdsTeamLink> op;
+  std::unique_ptr<FleetOperatorLink> op;  // sealed when the team file names a fleet key
   try {
-    op = open_operator_link({o.team_domain, plan.cyclonedds, o.team_file}, kOperatorId, clock);
+    op = FleetOperatorLink::open({o.team_domain, plan.cyclonedds, o.team_file}, kOperatorId);
   } catch (const std::exception& e) {
     std::cerr << "dvlc launch: " << e.what() << "\n";
     stop("no operator link");
@@ -119,7 +118,7 @@ int launch(const LaunchOptions& o, bool prepare_only) {
   const double budget = o.budget_s > 0 ? o.budget_s : plan.scenario.mission.budget_s;
   const double wall_limit = 120 + budget / std::max(0.05, o.speed) * 3;
   while (!g_signal && procs.running(world) && elapsed() < wall_limit) {
-    while (op->receive()) {
+    while (op->team().receive()) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }

@@ -34,19 +34,25 @@ std::unique_ptr<onboard::DdsTeamLink> open_operator_link(const OperatorLinkOptio
 
 int send_mission(onboard::DdsTeamLink& link, const std::string& instruction, int leader, int robots,
                  std::chrono::milliseconds timeout) {
+  return send_mission(link, link, instruction, leader, robots, timeout);
+}
+
+int send_mission(onboard::TeamLink& io, onboard::DdsTeamLink& presence, const std::string& instruction, int leader,
+                 int robots, std::chrono::milliseconds timeout, const std::function<bool()>& ready) {
   const auto end = std::chrono::steady_clock::now() + timeout;
   auto alive = [&] {
     int n = 0;
-    for (int r : link.live_teammates()) n += r != kOperatorId && r != kStatusOperatorId;
+    for (int r : presence.live_teammates()) n += r != kOperatorId && r != kStatusOperatorId;
     return n;
   };
   while (std::chrono::steady_clock::now() < end) {
-    while (link.receive()) {
+    while (io.receive()) {
     }
-    if (alive() >= robots && link.matched_readers(onboard::TeamTopic::Mission) >= robots) break;
+    if (alive() >= robots && presence.matched_readers(onboard::TeamTopic::Mission) >= robots && (!ready || ready()))
+      break;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  link.publish(onboard::MissionMsg{instruction, leader});
+  io.publish(onboard::MissionMsg{instruction, leader});
   return alive();
 }
 

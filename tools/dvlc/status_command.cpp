@@ -1,6 +1,9 @@
 // dvlc status: a live table of the team from the team link's state topic
 // (dvlc_state: mode, goal, steps), the goal topic and the link's presence
-// (health): one row per robot.
+// (health): one row per robot. With a fleet key (--fleet-key, else the team
+// file's fleet_key_file) only messages that pass the team's authentication
+// count (tools/dvlc/fleet_operator_link.hpp); a line under the table says
+// how many were accepted and rejected.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -10,7 +13,7 @@
 
 #include "drivers/can/steady_clock.hpp"
 #include "tools/dvlc/commands.hpp"
-#include "tools/dvlc/operator_link.hpp"
+#include "tools/dvlc/fleet_operator_link.hpp"
 #include "tools/dvlcd/operator_team_link.hpp"
 
 namespace dvlc::tools {
@@ -53,16 +56,19 @@ void add_status_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--team", o->team_file, "team file (default config/team.yaml)");
   cmd->add_option("--once", *once, "listen this many seconds, print one table and exit (0 = live until Ctrl-C)");
   cmd->add_option("--period", *period, "seconds between tables (live)");
+  cmd->add_option("--fleet-key", o->fleet_key,
+                  "fleet key file (hex, mode 600) of an authenticated team (default: the team file's fleet_key_file)");
   cmd->callback([=, &exit_code] {
     try {
       drivers::SteadyClock clock;
       std::vector<int> ids;
-      auto link = open_operator_link(*o, kStatusOperatorId, clock, &ids);
+      auto link = FleetOperatorLink::open(*o, kStatusOperatorId, &ids);
       std::map<int, Row> rows;
       const auto start = std::chrono::steady_clock::now();
       auto next = start;
       for (;;) {
-        while (auto e = link->receive()) {
+        while (auto e = link->team().receive()) {
+          if (std::holds_alternative<onboard::SealedMsg>(e->body)) continue;  // no key for it
           Row& r = rows[e->sender];
           r.heard = clock.now();
           if (const auto* st = std::get_if<onboard::RobotStateMsg>(&e->body)) {
@@ -76,12 +82,13 @@ void add_status_command(CLI::App& app, int& exit_code) {
         const auto now = std::chrono::steady_clock::now();
         if (*once > 0) {
           if (now - start >= std::chrono::duration<double>(*once)) {
-            std::cout << table(ids, rows, *link, clock.now());
+            std::cout << table(ids, rows, link->dds(), clock.now()) << link->auth_summary() << "\n";
             exit_code = rows.empty() ? 1 : 0;
             return;
           }
         } else if (now >= next) {
-          std::cout << "\033[2J\033[H" << table(ids, rows, *link, clock.now()) << std::flush;
+          std::cout << "\033[2J\033[H" << table(ids, rows, link->dds(), clock.now()) << link->auth_summary() << "\n"
+                    << std::flush;
           next = now + std::chrono::milliseconds(static_cast<int>(*period * 1000));
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));

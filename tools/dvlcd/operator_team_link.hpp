@@ -3,7 +3,10 @@
 // operator sends (dvlc mission / dvlc launch publish a MissionMsg as robot
 // kOperatorId; dvlc status listens as kStatusOperatorId). A mission from the
 // operator is handed to `on_mission` instead of the agent's message loop
-// (the agent only listens to its teammates).
+// (the agent only listens to its teammates). With a fleet key the daemon puts
+// this behind its AuthenticatedTeamLink, so only a sealed mission (dvlc
+// mission --fleet-key) gets here; an unsigned or forged one is rejected and
+// counted there.
 #include <functional>
 #include <string>
 

@@ -58,8 +58,8 @@ RobotDaemon::RobotDaemon(onboard::RobotConfig cfg, onboard::TeamConfig team) : c
 
 RobotDaemon::~RobotDaemon() {
   agent_.reset();
-  auth_.reset();
   link_.reset();
+  auth_.reset();
   dds_.reset();
 }
 
@@ -99,21 +99,24 @@ SetupStatus RobotDaemon::configure() {
   std::string err;
   dds_ = onboard::DdsTeamLink::open(lc, *clock_, &err);
   if (!dds_) return SetupStatus::failure(err);
-  link_ = std::make_unique<OperatorTeamLink>(*dds_, [this](const std::string& m) {
-    if (!agent_ || agent_->status().phase != onboard::Phase::WaitMission) return;
-    spdlog::info("{}: mission from the operator: \"{}\"", cfg_.name, m);
-    pending_mission_ = m;
-  });
   if (!cfg_.team.fleet_key_file.empty()) {
     onboard::AuthOptions ao;
     for (const auto& r : team_.robots) ao.team.push_back(r.description.id);
+    ao.team.push_back(kOperatorId);  // dvlc mission / launch --fleet-key seal as the operator (dvlc status only listens)
     const hal::Clock& fleet_clock = cfg_.hal == onboard::HalBackend::Sim ? *clock_ : static_cast<const hal::Clock&>(realtime_);
-    auth_ = onboard::AuthenticatedTeamLink::open(*link_, cfg_.team.fleet_key_file, fleet_clock, ao, &err);
+    auth_ = onboard::AuthenticatedTeamLink::open(*dds_, cfg_.team.fleet_key_file, fleet_clock, ao, &err);
     if (!auth_) return SetupStatus::failure(cfg_.file + ": team.fleet_key_file: " + err);
     spdlog::info("{}: team messages authenticated (fleet key {}, {} clock, max age {} s)", cfg_.name,
                  auth_->fingerprint(), cfg_.hal == onboard::HalBackend::Sim ? "sim" : "system",
                  std::chrono::duration_cast<std::chrono::seconds>(ao.max_age).count());
   }
+  // The operator's mission behind the authentication: with a fleet key only a sealed one is taken.
+  onboard::TeamLink& checked = auth_ ? static_cast<onboard::TeamLink&>(*auth_) : *dds_;
+  link_ = std::make_unique<OperatorTeamLink>(checked, [this](const std::string& m) {
+    if (!agent_ || agent_->status().phase != onboard::Phase::WaitMission) return;
+    spdlog::info("{}: mission from the operator: \"{}\"", cfg_.name, m);
+    pending_mission_ = m;
+  });
   agent_ = std::make_unique<onboard::Agent>(onboard::to_agent_config(cfg_, team_), hal_, *reasoner_, team_link(),
                                             [this](const onboard::AgentEvent& e) { on_event(e); });
   spdlog::info("{}: agent ready (team domain {}, {} teammates, reasoner {})", cfg_.name, lc.domain_id,

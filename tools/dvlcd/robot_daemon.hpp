@@ -53,7 +53,7 @@ class RobotDaemon {
   void on_event(const onboard::AgentEvent& e);
   void poll_teammates();
   void log_rejections();  // authenticated team link: what it rejected since the last call
-  onboard::TeamLink& team_link() { return auth_ ? static_cast<onboard::TeamLink&>(*auth_) : *link_; }
+  onboard::TeamLink& team_link() { return *link_; }
   nlohmann::json status_json(bool final) const;
   std::string status_line() const;
 
@@ -75,7 +75,8 @@ class RobotDaemon {
   // and checked (onboard/team/authenticated_team_link.hpp) on a clock the
   // fleet shares: the world's sim clock (hal: sim), the system clock (hal:
   // hardware, NTP-synchronised; skew + latency well below AuthOptions::max_age).
-  // The operator's mission (ids 98/99) passes outside it.
+  // The operator (dvlc mission, id 99) is accepted as a sender; link_ takes
+  // its mission from behind the check: agent -> link_ -> auth_ -> dds_.
   drivers::RealtimeClock realtime_;
   std::unique_ptr<onboard::AuthenticatedTeamLink> auth_;
   uint64_t rejections_logged_ = 0;

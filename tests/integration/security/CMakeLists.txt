@@ -29,3 +29,14 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY
 
 dvlc_test(NAME test_fleet_key_config SOURCES test_fleet_key_config.cpp DEPS dvlc_onboard_daemon LABELS unit)
 target_compile_definitions(test_fleet_key_config PRIVATE DVLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# dvlc mission / dvlc status with --fleet-key against running dvlcd started
+# by the test (an authenticated team), DDS domains 88..90.
+dvlc_test(NAME test_operator_fleet_key
+          SOURCES test_operator_fleet_key.cpp
+                  ${PROJECT_SOURCE_DIR}/tools/dvlc/launch_plan.cpp
+                  ${PROJECT_SOURCE_DIR}/tools/dvlc/process_group.cpp
+          DEPS dvlc_runner dvlc_onboard_daemon dvlc_onboard_team fmt::fmt
+          LABELS "integration;multiprocess" TIMEOUT 300)
+target_compile_definitions(test_operator_fleet_key PRIVATE DVLC_BIN_DIR="$<TARGET_FILE_DIR:dvlc>" DVLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_operator_fleet_key dvlc dvlcd dvlc-world)
