@@ -41,5 +41,5 @@ limits:
   max_speed: 1.5
   max_yaw_rate: 1.0
 agent:
-  teammate_silence_s: 3.0
+  teammate_silence_s: 2.7
   grid: {resolution: 0.1}

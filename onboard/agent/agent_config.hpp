@@ -56,7 +56,10 @@ struct AgentConfig {
   double assist_timeout_s = 150.0;     // give up an assistance job after this
   double allocation_timeout_s = 30.0;  // followers proceed without an accepted plan
   int max_allocation_rounds = 3;
-  double teammate_silence_s = 3.0;     // a silent teammate is presumed lost
+  // A silent teammate is presumed lost. Below 3 s by the link latency and a
+  // control tick, so that a robot killed right after its last message is
+  // noticed within 3 s of its death.
+  double teammate_silence_s = 2.7;
   double lidar_min_period_s = 0.2;     // map insertion rate limit
   int max_history = 64;                // bounded task history
 };

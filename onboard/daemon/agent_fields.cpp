@@ -61,6 +61,7 @@ std::vector<AgentField> make_fields() {
       DVLC_FIELD("grounding", grounding.min_points, "min_points", T::Int, Range::closed(1, 10000), "points"),
       DVLC_FIELD("grounding", grounding.cluster_tolerance, "cluster_tolerance", T::Double, Range::open_closed(0.01, 2), "m"),
       DVLC_FIELD("grounding", grounding.max_range, "max_range", T::Double, Range::open_closed(0.5, 130), "m"),
+      DVLC_FIELD("grounding", grounding.min_relative_coverage, "min_relative_coverage", T::Double, Range::closed(0, 1), ""),
 
       DVLC_FIELD("", perception_period_s, "perception_period_s", T::Double, Range::open_closed(0, 60), "s"),
       DVLC_FIELD("", room_update_period_s, "room_update_period_s", T::Double, Range::open_closed(0, 600), "s"),

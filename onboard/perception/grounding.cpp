@@ -1,5 +1,6 @@
 // Grounding a bounding box: LiDAR points in the box's frustum (own
-// projection), Euclidean clusters (PCL), median range of the nearest one;
+// projection), Euclidean clusters (PCL), median range of the nearest one
+// that spans the box (not an occluder at its edge);
 // a ray through the map when the box holds too few points.
 #include "onboard/perception/grounding.hpp"
 
@@ -111,6 +112,7 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
 
   // The frustum: world points whose projection falls inside the box.
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  std::vector<double> cloud_u;  // image column of each frustum point
   const double cy = std::cos(body.yaw), sy = std::sin(body.yaw);
   const double lidar_z = body.z + lidar_mount_height;
   for (const auto& p : scan.points) {
@@ -122,6 +124,7 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
     const auto ip = project_world_point(camera, body, wx, wy, wz);
     if (!ip || ip->u < box.x_min || ip->u > box.x_max || ip->v < box.y_min || ip->v > box.y_max) continue;
     cloud->push_back(pcl::PointXYZ(static_cast<float>(wx), static_cast<float>(wy), static_cast<float>(wz)));
+    cloud_u.push_back(ip->u);
   }
   r.points = static_cast<int>(cloud->size());
 
@@ -136,8 +139,26 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
     ec.setSearchMethod(tree);
     ec.setInputCloud(cloud);
     ec.extract(clusters);
+    // How much of the box's width each cluster spans in the image. The
+    // object fills its box; something in front of it that only overlaps an
+    // edge (a wall end beside a doorway, a chair leg) spans a sliver. The
+    // nearest of the clusters spanning at least half as much as the widest
+    // one is the object (a wall behind it may span as much, but is farther).
+    std::vector<double> coverage(clusters.size(), 0.0);
+    double widest = 0;
+    for (size_t k = 0; k < clusters.size(); ++k) {
+      double u0 = std::numeric_limits<double>::infinity(), u1 = -u0;
+      for (int i : clusters[k].indices) {
+        u0 = std::min(u0, cloud_u[static_cast<size_t>(i)]);
+        u1 = std::max(u1, cloud_u[static_cast<size_t>(i)]);
+      }
+      coverage[k] = (u1 - u0) / box.width();
+      widest = std::max(widest, coverage[k]);
+    }
     double best_range = std::numeric_limits<double>::infinity();
-    for (const auto& cl : clusters) {
+    for (size_t k = 0; k < clusters.size(); ++k) {
+      const auto& cl = clusters[k];
+      if (coverage[k] < cfg.min_relative_coverage * widest) continue;
       std::vector<double> ranges, heights;
       ranges.reserve(cl.indices.size());
       heights.reserve(cl.indices.size());

@@ -17,6 +17,11 @@ struct GroundingConfig {
   int min_points = 5;
   double cluster_tolerance = 0.25;  // m
   double max_range = 15.0;
+  // Clusters spanning less than this share of the widest one's width in the
+  // image are occluders at the box's edge, not the object. Off (0: the
+  // nearest cluster) by default: at 0.5, 30 generated buildings gave the same
+  // outcomes on home and hospital and one more grounding failure on ruins.
+  double min_relative_coverage = 0.0;
 };
 
 struct GroundingResult {

@@ -161,6 +161,30 @@ TEST(Grounding, NearestClusterWinsOverTheWallBehind) {
   EXPECT_LT(dist(r.position, 3.1, 1.2), 0.3) << r.position.x << "," << r.position.y;
 }
 
+TEST(Grounding, AnOccluderAtTheBoxEdgeIsNotTheObject) {
+  // A cabinet against the wall, seen past the end of a wall that juts into
+  // the left edge of its box (a door seen through a doorway beside it): the
+  // nearest cluster is the wall end, a sliver of the box; the object spans it.
+  const Box3 cabinet{4.6, 5.0, 0.4, 1.6, 0.0, 1.6};
+  const Box3 wall_end{2.4, 2.55, 1.15, 3.0, 0.0, 2.5};
+  const hal::Pose body{0.5, 0.9, 0.0, 0.0};
+  const auto cam = camera(0);
+  const auto scan = scan_scene(body, {kWall, cabinet, wall_end});
+  const auto box = image_box(cam, body, cabinet);
+  GroundingConfig spanning;
+  spanning.min_relative_coverage = 0.5;
+  const auto r = ground_box(box, cam, body, scan, kLidarHeight, wall_map(), spanning);
+  ASSERT_TRUE(r.ok);
+  EXPECT_FALSE(r.ray_fallback);
+  EXPECT_LT(dist(r.position, 4.7, 1.0), 0.4) << r.position.x << "," << r.position.y;
+  // The scene does hold the trap: the nearest cluster alone is the wall end.
+  GroundingConfig nearest;
+  nearest.min_relative_coverage = 0;
+  const auto n = ground_box(box, cam, body, scan, kLidarHeight, wall_map(), nearest);
+  ASSERT_TRUE(n.ok);
+  EXPECT_LT(n.range, 2.3) << n.position.x << "," << n.position.y;
+}
+
 TEST(Grounding, TooFewPointsFallsBackToTheMapRay) {
   const hal::Pose body{1.0, 2.0, 0.0, 0.35};
   const auto cam = camera(0);
