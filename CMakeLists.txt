@@ -21,6 +21,12 @@ option(DVLC_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 if(DVLC_ASAN)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen turns its glibc-malloc-is-aligned assumption off under ASan and
+  # allocates matrices with its own offset ("handmade") aligned malloc; the
+  # Debian OMPL/PCL/Ceres libraries, built without ASan, free such matrices
+  # with plain free() (ASan: bad-free in ~RealVectorRandomLinearProjectionEvaluator).
+  # Keep the assumption those libraries were built with.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
