@@ -18,15 +18,27 @@ double wrap(double a) {
   return a;
 }
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+AstarConfig tight_config(const AgentConfig& cfg) {
+  AstarConfig a = cfg.astar;
+  a.inflation_radius = std::min(cfg.astar.inflation_radius, cfg.local.radius + 0.03);
+  return a;
+}
 }  // namespace
 
 MotionController::MotionController(const AgentConfig& cfg, hal::RobotHal& hal)
-    : cfg_(cfg), hal_(hal), astar_(cfg.astar), stall_(cfg.local.radius) {
+    : cfg_(cfg),
+      hal_(hal),
+      astar_(cfg.astar),
+      tight_cfg_(tight_config(cfg)),
+      astar_tight_(tight_cfg_),
+      stall_(cfg.local.radius) {
   local_ = hal.flight ? make_drone_planner(cfg.local) : make_base_follower(cfg.local);
 }
 
 std::optional<double> MotionController::route_length(const GridMap& map, hal::Vec2 from, hal::Vec2 to) {
   auto p = astar_.plan(map, from, to);
+  if (!p && tight_cfg_.inflation_radius < cfg_.astar.inflation_radius) p = astar_tight_.plan(map, from, to);
   if (!p) return std::nullopt;
   return p->length;
 }
@@ -34,11 +46,17 @@ std::optional<double> MotionController::route_length(const GridMap& map, hal::Ve
 bool MotionController::replan(const GridMap& map, const hal::Pose& pose) {
   ++stats_.plans;
   auto path = astar_.plan(map, {pose.x, pose.y}, *goal_);
+  double radius = cfg_.astar.inflation_radius;
+  if ((!path || path->points.empty()) && tight_cfg_.inflation_radius < radius) {
+    path = astar_tight_.plan(map, {pose.x, pose.y}, *goal_);
+    radius = tight_cfg_.inflation_radius;
+    if (path && !path->points.empty()) ++stats_.tight_plans;
+  }
   if (!path || path->points.empty()) {
     ++stats_.plan_failures;
     return false;
   }
-  local_->set_path(shortcut_path(map, path->points, cfg_.astar.inflation_radius));
+  local_->set_path(shortcut_path(map, path->points, radius));
   return true;
 }
 

@@ -18,7 +18,7 @@ namespace dvlc::onboard {
 enum class MotionStatus { Idle, Moving, Arrived, Failed };
 
 struct MotionStats {
-  uint64_t plans = 0, plan_failures = 0, blocked = 0, stalls = 0;
+  uint64_t plans = 0, plan_failures = 0, blocked = 0, stalls = 0, tight_plans = 0;
   double distance_m = 0;
 };
 
@@ -54,6 +54,11 @@ class MotionController {
   const AgentConfig& cfg_;
   hal::RobotHal& hal_;
   Astar astar_;
+  // The same with the inflation cut to the body's radius plus a few cm: the
+  // fallback for a tight doorway the margin closes (a route is tried there
+  // only when the normal one fails).
+  AstarConfig tight_cfg_;
+  Astar astar_tight_;
   std::unique_ptr<LocalPlanner> local_;
   std::optional<hal::Vec2> goal_;
   double tolerance_ = 0.3;
