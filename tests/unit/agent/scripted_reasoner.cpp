@@ -99,7 +99,8 @@ Json Script::answer(int robot, const ReasonerRequest& r, double now_s, ScriptLog
         if (auto d = find_closed_door(img)) g.box = d->handle ? *d->handle : d->panel;
         return to_json(g);
       }
-      if (const auto* b = blob_of(find_colour_blobs(img), need, 1)) g.box = b->box;
+      const auto blobs = find_colour_blobs(img);  // kept: blob_of points into it
+      if (const auto* b = blob_of(blobs, need, 1)) g.box = b->box;
       return to_json(g);
     }
     case PromptType::BlockedDoor: {
