@@ -39,16 +39,32 @@ bench: build
 	cd $(BUILD) && ctest -L bench --output-on-failure -V
 
 # The unit and integration tests built with AddressSanitizer and
-# UndefinedBehaviorSanitizer (any report fails the test). Left out: the
-# multi-process DDS tests (timing-bound, slow under ASan), fuzz (built with
-# clang's own ASan), bench and e2e. ASAN_CTEST_ARGS narrows it further.
+# UndefinedBehaviorSanitizer (Debug, -O0), plus the fuzz corpus replays: any
+# report fails the test (halt_on_error, UBSan stack traces, leaks checked).
+# No suppressions: the one third-party report (OMPL freeing an Eigen matrix
+# that our code had allocated with Eigen's ASan-only handmade aligned malloc)
+# is fixed at its cause in CMakeLists.txt (EIGEN_MALLOC_ALREADY_ALIGNED=1).
+# Left out, and why:
+#  - label multiprocess: whole missions of dvlc-world + dvlcd processes on
+#    DDS; timing-bound (world ack timeouts, liveliness), minutes each under
+#    ASan -O0 -- they run in `make test`;
+#  - MapperReference.*: the fast mapper against plain OctoMap on large scans,
+#    over their 120 s timeout under ASan -O0 (the mapper's own tests,
+#    test_mapping, stay in);
+#  - the libFuzzer runs (clang's ASan: `make fuzz`), bench and e2e.
+# CI (.ci/run) runs it after `make test`. Measured on the shared 2-core dev
+# machine (load 5-10 from other builds, niced): build from clean 82 min, this
+# selection 11 min (-j2); see the CI estimate in .ci/run.
+# ASAN_CTEST_ARGS narrows it further (e.g. -R Team).
 ASAN_CTEST_ARGS ?=
+ASAN_ENV := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 test-asan: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DDVLC_ASAN=ON
 	cmake --build build-asan -j$(JOBS)
-	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1 \
-	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest -L 'unit|integration' -LE 'bench|e2e|fuzz|multiprocess' --output-on-failure -j$(JOBS) $(ASAN_CTEST_ARGS)
+	cd build-asan && $(ASAN_ENV) \
+	  ctest -L 'unit|integration|fuzz' -LE 'bench|e2e|multiprocess' -E '^MapperReference\.|_libfuzzer$$' \
+	  --output-on-failure -j$(JOBS) $(ASAN_CTEST_ARGS)
 
 # Every libFuzzer target (tests/fuzz/run_libfuzzer.sh --list) for FUZZ_SECONDS
 # each, with clang, ASan and UBSan; crash inputs land in $(BUILD)/fuzz/<target>/.
