@@ -11,6 +11,7 @@ namespace {
 
 constexpr double kDefaultDt = 0.1;  // s, assumed for the first step
 constexpr double kMaxDt = 0.5;      // s, longer gaps are clipped
+constexpr int kEscapeAfterBlockedSteps = 10;  // about 1 s of control steps
 
 double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
 
@@ -22,17 +23,22 @@ void BasePathFollower::clear() {
   route_.clear();
   has_last_ = false;
   last_v_ = 0;
+  blocked_streak_ = 0;
 }
 
 bool BasePathFollower::way_blocked(const GridMap& map, hal::Vec2 p, hal::Vec2 target, double check_dist) const {
   const double step = 0.5 * map.resolution();
-  // A base that already stands closer to a mapped obstacle than its radius
-  // (the cells are coarse: the body itself is clear, or it would not be
-  // there; e.g. right beside a door leaf it has just pulled open) may move
-  // wherever it gets no closer than it is now; with the full radius every
-  // way out would count as blocked and it would never leave.
+  // A base blocked for a while that already stands closer to a mapped
+  // obstacle than its radius (the cells are coarse: the body itself is clear,
+  // or it would not be there; e.g. right beside a door leaf it has just
+  // pulled open) may move wherever it gets no closer than it is now; with
+  // the full radius every way out would count as blocked and it would never
+  // leave. Only then: an approach (to a cup on a table) still stops where
+  // the full radius says.
   const double here = clearance_within(map, p, cfg_.radius);
-  const double r = here < cfg_.radius ? std::max(0.0, here - 0.5 * map.resolution()) : cfg_.radius;
+  const double r = blocked_streak_ >= kEscapeAfterBlockedSteps && here < cfg_.radius
+                       ? std::max(0.0, here - 0.5 * map.resolution())
+                       : cfg_.radius;
   const double s0 = route_.progress(), s1 = std::min(route_.length(), s0 + check_dist);
   for (double s = s0; s <= s1 + 1e-9; s += step)
     if (occupied_near(map, route_.at(s), r)) return true;
@@ -76,12 +82,14 @@ VelocityCommand BasePathFollower::step(const GridMap& map, const hal::Pose& pose
   const double check = std::max(0.8, brake + cfg_.radius + 0.3);
   if (way_blocked(map, p, target, check)) {
     ++stats_.blocked_steps;
+    ++blocked_streak_;
     cmd.blocked = true;
     // Stop; the caller replans the route.
     last_v_ = 0;
     return cmd;
   }
 
+  blocked_streak_ = 0;
   const double err = wrap_angle(std::atan2(target.y - p.y, target.x - p.x) - pose.yaw);
   double v = 0, omega = 0;
   if (std::abs(err) > kTurnInPlaceAngle) {

@@ -37,6 +37,7 @@ class BasePathFollower : public LocalPlanner {
   LocalPlannerConfig cfg_;
   PathTracker route_;
   bool has_last_ = false;
+  int blocked_streak_ = 0;  // consecutive steps with the way blocked
   double last_t_ = 0, last_v_ = 0;
   BaseFollowerStats stats_;
 };

@@ -147,9 +147,9 @@ TEST(BaseFollower, FollowsAstarRouteThroughDoorwayWithoutFalseBlocks) {
 }
 
 // A base left closer to a wall end than its radius (after pulling a door
-// open beside it) drives off along a route leading away: with the full
-// radius every step counted as blocked and it stood there for good. Moving
-// closer to the wall is still blocked.
+// open beside it) drives off along a route leading away once it has been
+// blocked for a second: with the full radius every step counted as blocked
+// and it stood there for good. Moving closer to the wall stays blocked.
 TEST(BaseFollower, LeavesAWallItStandsTooCloseTo) {
   GridMap m = free_map();
   for (int x = 0; x < 100; ++x) m.cells()[m.index({x, 50})] = Cell::Occupied;  // wall along y = 5.05
@@ -158,10 +158,15 @@ TEST(BaseFollower, LeavesAWallItStandsTooCloseTo) {
   auto f = make_base_follower(cfg);
   const hal::Pose near_wall{5.05, 4.80, 0, -M_PI / 2};  // 0.25 m from the wall cells, facing away
   f->set_path({{5.05, 4.80}, {5.05, 2.0}});
-  const auto away = f->step(m, near_wall, {}, 0.0);
+  // Blocked at first (an approach stops where the full radius says), then,
+  // blocked for about a second, it may leave.
+  EXPECT_TRUE(f->step(m, near_wall, {}, 0.0).blocked);
+  VelocityCommand away;
+  for (int i = 1; i <= 15 && (away = f->step(m, near_wall, {}, 0.1 * i)).blocked; ++i) {
+  }
   EXPECT_FALSE(away.blocked);
   EXPECT_GT(away.v, 0.0);
   auto g = make_base_follower(cfg);
   g->set_path({{5.05, 4.80}, {5.05, 4.90}, {2.0, 4.90}});  // along the wall, closer to it
-  EXPECT_TRUE(g->step(m, {5.05, 4.80, 0, M_PI / 2}, {}, 0.0).blocked);
+  for (int i = 0; i <= 20; ++i) EXPECT_TRUE(g->step(m, {5.05, 4.80, 0, M_PI / 2}, {}, 0.1 * i).blocked) << i;
 }
