@@ -54,7 +54,8 @@ bench: build
 #  - the libFuzzer runs (clang's ASan: `make fuzz`), bench and e2e.
 # CI (.ci/run) runs it after `make test`. Measured on the shared 2-core dev
 # machine (load 5-10 from other builds, niced): build from clean 82 min, this
-# selection 11 min (-j2); see the CI estimate in .ci/run.
+# selection about 20 min (-j2; the longest: the home missions over HTTP and
+# the CAN missions); see the CI estimate in .ci/run.
 # ASAN_CTEST_ARGS narrows it further (e.g. -R Team).
 ASAN_CTEST_ARGS ?=
 ASAN_ENV := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1 \
