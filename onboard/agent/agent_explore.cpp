@@ -17,6 +17,7 @@ namespace dvlc::onboard {
 namespace {
 constexpr double kBlacklistS = 90.0;
 constexpr double kCoverageRadius = 4.0;
+constexpr double kRoomCheckMarginM = 0.8;  // a room is checked from this far inside it
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 }  // namespace
 
@@ -124,8 +125,11 @@ void Agent::explore_tick() {
     } else if (goal_->semantic && goal_->label.rfind("room ", 0) == 0 && goal_->room_id >= 0) {
       // Arrived in the task-relevant room: entered, and labelled as chosen.
       const auto here = mapper_->grid().to_cell(pose_.x, pose_.y);
-      // (The goal is a point well inside the region, so arriving is entering.)
-      if (classified_rooms_.label_at(mapper_->grid(), here) == goal_->room_id) start_room_check(goal_->label.substr(5));
+      // Only from well inside it (0.8 m, as for labelling in
+      // agent_perception.cpp): a region can reach past an open doorway, and a
+      // check from the doorway reported the room at a corridor point.
+      if (classified_rooms_.well_inside(mapper_->grid(), here, goal_->room_id, kRoomCheckMarginM))
+        start_room_check(goal_->label.substr(5));
     }
     goal_.reset();
     link_.publish(GoalMsg{false, {}});
