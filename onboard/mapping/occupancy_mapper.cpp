@@ -412,8 +412,7 @@ void OccupancyMapper::mark_obstacle(hal::Vec2 p) {
   m.known[i] = m.all_levels();
   m.occ[i] = m.all_levels();
   m.sat[i] = 0;
-  m.project(i);
-  m.grid.cells()[i] = Impl::merge(m.own[i], m.team[i]);
+  m.project(i);  // own and merged cell, and the delta
 }
 
 size_t OccupancyMapper::memory_bytes() const {

@@ -35,10 +35,11 @@ bool BasePathFollower::way_blocked(const GridMap& map, hal::Vec2 p, hal::Vec2 ta
   // the full radius every way out would count as blocked and it would never
   // leave. Only then: an approach (to a cup on a table) still stops where
   // the full radius says.
-  const double here = clearance_within(map, p, cfg_.radius);
-  const double r = blocked_streak_ >= kEscapeAfterBlockedSteps && here < cfg_.radius
-                       ? std::max(0.0, here - 0.5 * map.resolution())
-                       : cfg_.radius;
+  double r = cfg_.radius;
+  if (blocked_streak_ >= kEscapeAfterBlockedSteps) {
+    const double here = clearance_within(map, p, cfg_.radius);
+    if (here < cfg_.radius) r = std::max(0.0, here - 0.5 * map.resolution());
+  }
   const double s0 = route_.progress(), s1 = std::min(route_.length(), s0 + check_dist);
   for (double s = s0; s <= s1 + 1e-9; s += step)
     if (occupied_near(map, route_.at(s), r)) return true;
