@@ -4,6 +4,8 @@
 // wrongly keyed, tampered and replayed messages. Robot 1 receives robot 0's
 // genuine messages and none of the forged ones, and counts each class.
 #include <gtest/gtest.h>
+
+#include "tests/integration/security/auth_log.hpp"
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -117,14 +119,7 @@ std::string slurp(const std::string& f) {
   return ss.str();
 }
 
-// The counter `name=N` of the last "AUTH rejected" line of a daemon log (-1: none).
-long auth_counter(const std::string& log, const std::string& name) {
-  const auto line = log.rfind("AUTH rejected");
-  if (line == std::string::npos) return -1;
-  const auto at = log.find(" " + name + "=", line);
-  if (at == std::string::npos) return -1;
-  return std::strtol(log.c_str() + at + name.size() + 2, nullptr, 10);
-}
+using dvlc::testing::auth_counter;
 
 }  // namespace
 

@@ -9,6 +9,8 @@
 // log or output.
 #include <gtest/gtest.h>
 
+#include "tests/integration/security/auth_log.hpp"
+
 #include <random>
 #include <set>
 
@@ -17,14 +19,7 @@
 namespace dvlc::test {
 namespace {
 
-// The counter `name=N` of the last "AUTH rejected" line of a daemon log (-1: none).
-long auth_counter(const std::string& log, const std::string& name) {
-  const auto line = log.rfind("AUTH rejected");
-  if (line == std::string::npos) return -1;
-  const auto at = log.find(" " + name + "=", line);
-  if (at == std::string::npos) return -1;
-  return std::strtol(log.c_str() + at + name.size() + 2, nullptr, 10);
-}
+using dvlc::testing::auth_counter;
 
 std::string random_hex_key() {
   std::random_device rd;
