@@ -309,6 +309,8 @@ void Agent::broadcast_periodic() {
   if (goal_) s.goal = goal_->position;
   s.steps = steps_;
   link_.publish(s);
+  if (t - last_delta_s_ < cfg_.map_delta_period_s) return;
+  last_delta_s_ = t;
   auto delta = mapper_->take_delta();
   if (delta.cell_count > 0) link_.publish(delta);
 }

@@ -100,7 +100,8 @@ class Agent {
     int requester = -1;
     int helper = -1;
     double requested_s = -1;
-    int attempts = 0;
+    int attempts = 0;       // requester: requests after a failed or lost job
+    double failed_s = -1e9; // helper: when its own job at this door last failed
   };
   struct AssistJob;
   struct Pending {
@@ -232,6 +233,7 @@ class Agent {
   std::vector<DoorRecord> doors_;
   std::unique_ptr<AssistJob> job_;
   std::vector<std::pair<hal::Vec2, double>> blacklist_;  // position, until (s)
+  std::map<std::pair<long, long>, int> goal_tries_;  // exploration goals ended, by 1 m cell
 
   std::map<Ticket, Pending> pending_;
   std::optional<Candidate> goal_;
@@ -248,7 +250,7 @@ class Agent {
   std::vector<std::pair<std::string, hal::Vec2>> not_rooms_;
   std::vector<Candidate> offered_;
   double goal_started_s_ = -1;
-  double last_perception_s_ = -1e9, last_rooms_s_ = -1e9, last_state_s_ = -1e9, last_summary_s_ = -1e9;
+  double last_perception_s_ = -1e9, last_rooms_s_ = -1e9, last_state_s_ = -1e9, last_delta_s_ = -1e9, last_summary_s_ = -1e9;
   double last_termination_s_ = -1e9, last_candidates_sent_s_ = -1e9, wait_until_s_ = -1;
   size_t found_at_last_termination_ = 0;
   bool no_candidates_ = false;

@@ -3,6 +3,7 @@
 // its arm and reports. The same job serves a manipulator's own sightings.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <vector>
 
@@ -20,7 +21,13 @@ constexpr double kPull = 0.3;            // end-effector pull away from the door
 constexpr double kJointTolerance = 0.03; // rad
 constexpr double kStageTimeoutS = 25.0;
 constexpr double kRequestRetryS = 25.0;
+// A requester asks again every kRequestRetryS while nobody has taken the job
+// (the helper is busy elsewhere: not counted), and up to kMaxRequestAttempts
+// times after a job at the door failed or its helper was lost.
 constexpr int kMaxRequestAttempts = 6;
+// A helper whose job at a door failed takes other requests first: it declines
+// that door for this long (another door may be the one that is really there).
+constexpr double kFailedDoorCooldownS = 60.0;
 constexpr double kDefaultHandleHeight = 1.0;
 
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
@@ -39,7 +46,7 @@ constexpr double kHandleOffset = 0.06;  // a handle stands this far off the leaf
 // cells along the normal) when they form a thin line: a door position from a
 // teammate's image or a far LiDAR view may sit a hand's width off the wall,
 // which is more than the grasp tolerance of an arm aimed at its handle.
-hal::Vec2 door_normal(const GridMap& map, hal::Vec2 door, hal::Vec2 toward, hal::Vec2* on_plane = nullptr) {
+hal::Vec2 door_normal(const GridMap& map, hal::Vec2 door, hal::Vec2 toward, hal::Vec2* on_plane) {
   const double r = 0.9;
   const auto c0 = map.to_cell(door.x, door.y);
   const int n = static_cast<int>(std::ceil(r / map.resolution()));
@@ -109,6 +116,7 @@ void Agent::on_assist_request(int from, const AssistRequestMsg& m) {
     return;
   }
   if (!capable || job_) return;
+  if (now_s() - d->failed_s < kFailedDoorCooldownS) return;
   // One helper: the preferred one if it is alive and able, else the lowest id.
   int chosen = -1;
   auto able = [&](int id) {
@@ -164,6 +172,7 @@ void Agent::finish_job(bool success) {
     if (dist(d.position, job_->door) < cfg_.same_target_distance) {
       d.state = success ? DoorState::Opened : DoorState::Seen;
       d.helper = -1;
+      if (!success) d.failed_s = now_s();
     }
   if (success) {
     char buf[128];
@@ -418,6 +427,35 @@ void Agent::assist_tick() {
 void Agent::requests_tick() {
   pick_requests_tick();
   const double t = now_s();
+  // A free manipulator takes the nearest door still waiting for a helper: one
+  // it asked for help with while it was busy with another, or a teammate's
+  // request that came in meanwhile (its requester may be gone since and
+  // never ask again).
+  if (cfg_.self.can("open_door") && hal_.arm && !immobile() && !job_) {
+    DoorRecord* pick = nullptr;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (auto& d : doors_) {
+      const bool own = d.requester == cfg_.self.id;
+      const bool waiting = d.state == DoorState::Requested || (own && d.state == DoorState::Seen);
+      if (!waiting || d.requester < 0 || t - d.failed_s < kFailedDoorCooldownS) continue;
+      const double r = dist(d.position, {pose_.x, pose_.y});
+      if (r < nearest) nearest = r, pick = &d;
+    }
+    if (pick) {
+      pick->state = DoorState::Assigned;
+      pick->helper = cfg_.self.id;
+      if (pick->requester != cfg_.self.id) {
+        link_.publish(AssistAcceptMsg{pick->request_id, pick->requester});
+        history_.add(cfg_.self.id, "accepted open_door request of robot " + std::to_string(pick->requester));
+        emit(AgentEventKind::AssistAccept, "open_door", pick->position);
+        count_step("assist");
+      } else {
+        set_mode(Mode::Execute);
+        count_step("execute");
+      }
+      start_job(*pick, pick->request_id, pick->requester);
+    }
+  }
   for (auto& d : doors_) {
     if (d.requester != cfg_.self.id) continue;
     bool helper_lost = false;
@@ -425,10 +463,11 @@ void Agent::requests_tick() {
       auto it = team_.find(d.helper);
       helper_lost = it == team_.end() || it->second.lost;
     }
-    const bool unanswered = d.state == DoorState::Requested && t - d.requested_s > kRequestRetryS;
-    if ((unanswered || helper_lost || d.state == DoorState::Seen) && d.attempts < kMaxRequestAttempts &&
-        t - d.requested_s > kRequestRetryS) {
-      ++d.attempts;
+    if (t - d.requested_s <= kRequestRetryS) continue;
+    const bool unanswered = d.state == DoorState::Requested;
+    const bool failed = helper_lost || d.state == DoorState::Seen;
+    if (unanswered || (failed && d.attempts < kMaxRequestAttempts)) {
+      if (failed) ++d.attempts;
       d.requested_s = t;
       d.state = DoorState::Requested;
       link_.publish(AssistRequestMsg{d.request_id, "closed door", d.position, d.approach, "open_door", -1});

@@ -48,7 +48,12 @@ struct AgentConfig {
 
   double perception_period_s = 1.0;    // least time between perception rounds
   double room_update_period_s = 6.0;   // segmentation + classification
-  double state_period_s = 1.0;         // robot state broadcast
+  // Robot state (best effort) twice a second: with team packets lost at 30 %
+  // a robot whose only traffic is its state still gets one through well
+  // within teammate_silence_s (five in a row lost: 0.2 %). Map deltas
+  // (reliable, larger) go out at their own, slower period.
+  double state_period_s = 0.5;
+  double map_delta_period_s = 1.0;
   double summary_period_s = 8.0;       // scene summaries (room descriptions)
   double conflict_distance = 1.6;      // goals closer than this conflict (m)
   double same_target_distance = 1.8;   // two sightings closer than this are one target (m)

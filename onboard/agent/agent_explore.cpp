@@ -9,6 +9,7 @@
 #include "onboard/agent/agent.hpp"
 #include "onboard/agent/assist_job.hpp"
 #include "onboard/mapping/minimap_legend.hpp"
+#include "onboard/perception/grounding.hpp"
 #include "onboard/mapping/minimap_renderer.hpp"
 #include "onboard/reasoning/reply_validator.hpp"
 
@@ -16,8 +17,10 @@ namespace dvlc::onboard {
 
 namespace {
 constexpr double kBlacklistS = 90.0;
+constexpr double kRepeatedBlacklistS = 600.0;
 constexpr double kCoverageRadius = 4.0;
 constexpr double kRoomCheckMarginM = 0.8;  // a room is checked from this far inside it
+constexpr double kOpenedDoorCueDepthM = 2.0;  // the cue beyond an opened door
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 }  // namespace
 
@@ -43,17 +46,26 @@ std::vector<Candidate> Agent::current_candidates() {
   std::vector<bool> unseen(all.size(), false);  // by index into `all`
   for (const auto& d : doors_) {
     if (d.state != DoorState::Opened) continue;
-    const double dx = d.position.x - d.approach.x, dy = d.position.y - d.approach.y;
-    const double n = std::max(1e-6, std::hypot(dx, dy));
+    // Straight through the doorway (the wall's normal, away from the side it
+    // was approached from: the approach point may be off to one side), far
+    // enough in that the room is checked from there (kRoomCheckMarginM).
+    // A shallow room (a closet) gets its cue short of its far wall.
+    const hal::Vec2 nrm = door_normal(map, d.position, d.approach);
+    double depth = kOpenedDoorCueDepthM;
+    if (const auto hit = cast_map_ray(map, d.position, std::atan2(-nrm.y, -nrm.x), kOpenedDoorCueDepthM + 0.6))
+      depth = std::clamp(dist(*hit, d.position) - 0.6, 1.0, kOpenedDoorCueDepthM);
     Candidate c;
     c.raw = d.position;
-    c.position = {d.position.x + 1.5 * dx / n, d.position.y + 1.5 * dy / n};
+    c.position = {d.position.x - depth * nrm.x, d.position.y - depth * nrm.y};
     c.semantic = true;
     c.label = "opened door";
     const int region = rooms_.label_at(map, map.to_cell(c.position.x, c.position.y));
     bool seen = false;
+    // A description from the doorway (the region reaches past it) does not
+    // count: it sees the room's near corner only.
     for (const auto& sc : scenes_)
-      seen = seen || (region >= 0 ? rooms_.label_at(map, map.to_cell(sc.position.x, sc.position.y)) == region
+      seen = seen || (region >= 0 ? rooms_.well_inside(map, map.to_cell(sc.position.x, sc.position.y), region,
+                                                       kRoomCheckMarginM)
                                   : dist(sc.position, c.position) < kCoverageRadius);
     unseen.push_back(!seen);
     all.push_back(c);
@@ -113,7 +125,12 @@ void Agent::explore_tick() {
     if (st == MotionStatus::Moving && t - goal_started_s_ < cfg_.goal_timeout_s) return;
     // A cue once reached (or given up) is not offered again for a while:
     // what it promised is seen from there, or cannot be seen at all.
-    blacklist_.emplace_back(goal_->position, t + kBlacklistS);
+    // One that was reached (or given up) before and is still offered shows
+    // nothing from where the robot gets to (behind a wall it was snapped
+    // across, inside furniture): not again for much longer.
+    int& tries = goal_tries_[std::make_pair(std::lround(goal_->position.x), std::lround(goal_->position.y))];
+    ++tries;
+    blacklist_.emplace_back(goal_->position, t + (tries >= 2 ? kRepeatedBlacklistS : kBlacklistS));
     if (st == MotionStatus::Arrived && goal_->semantic) {
       // At a target: describe this place now, and label the rooms once the
       // description is in (the room that holds the target gets its label).
@@ -128,7 +145,10 @@ void Agent::explore_tick() {
       // Only from well inside it (0.8 m, as for labelling in
       // agent_perception.cpp): a region can reach past an open doorway, and a
       // check from the doorway reported the room at a corridor point.
-      if (classified_rooms_.well_inside(mapper_->grid(), here, goal_->room_id, kRoomCheckMarginM))
+      // The region the robot is in now: ids change when the map is segmented
+      // again, and the check itself asks what this room is.
+      const int in_room = classified_rooms_.label_at(mapper_->grid(), here);
+      if (!room_check_ && classified_rooms_.well_inside(mapper_->grid(), here, in_room, kRoomCheckMarginM))
         start_room_check(goal_->label.substr(5));
     }
     goal_.reset();

@@ -19,6 +19,13 @@ namespace dvlc::onboard {
 
 namespace {
 constexpr double kEnteredMarginM = 0.8;  // labelling a room from where the robot stands
+constexpr double kEntryExtraMarginM = 0.6;  // the entry goal lies this much deeper
+constexpr double kEntryToleranceM = 0.4;    // and is reached this closely
+constexpr int kImageEdgePx = 2;             // a box this close to a side is cut off by it
+// A closed door is as tall as a person; what stands in front of it (a table,
+// chairs, a crate) is lower. Above this height the points in a door's box are
+// the leaf's, not an occluder's.
+constexpr double kAboveFurnitureZ = 1.25;  // m, world
 
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
@@ -78,9 +85,25 @@ void Agent::on_grounding(const Pending& p, const Json& reply) {
     emit(AgentEventKind::Fallback, "grounding: " + r.error);
     return;
   }
+  // Cut off by one side of the image: the object lies partly outside the
+  // view, and what the box holds nearest may be the wall end or door frame
+  // that cuts it off (seen: an extinguisher 6 m away grounded on a door
+  // frame at 2.8 m). Grounded from a later, whole view instead. A box across
+  // the whole width is a close-up and is kept.
+  const auto& box = r.value->box;
+  const bool cut_left = box.x_min <= kImageEdgePx, cut_right = box.x_max >= img.width - kImageEdgePx;
+  if (cut_left != cut_right) {
+    trace(cfg_.self.id, now_s(), "ground %s: box [%d %d %d %d] cut off by the image edge, waiting for a whole view",
+          p.object.c_str(), box.x_min, box.y_min, box.x_max, box.y_max);
+    return;
+  }
   const double mount = hal_.lidar ? hal_.lidar->mount_height() : 0.0;
   auto g = ground_box(r.value->box, p.snap->cameras[p.camera], p.snap->pose, p.snap->scan, mount, mapper_->grid(),
                       cfg_.grounding);
+  trace(cfg_.self.id, now_s(), "ground %s: box [%d %d %d %d] cam %d from (%.2f, %.2f) -> %s (%.2f, %.2f) range %.2f, %d points%s",
+        p.object.c_str(), r.value->box.x_min, r.value->box.y_min, r.value->box.x_max, r.value->box.y_max, p.camera,
+        p.snap->pose.x, p.snap->pose.y, g.ok ? "" : "FAILED", g.position.x, g.position.y, g.range, g.points,
+        g.ray_fallback ? " (ray through the map)" : "");
   if (!g.ok || !cfg_.geofence.contains(g.position)) {
     emit(AgentEventKind::Fallback, "bad_grounding: " + p.object);
     return;
@@ -157,8 +180,19 @@ void Agent::on_blocked_door(const Pending& p, const Json& reply) {
   }
   if (!r.value->need_operate) return;
   const double mount = hal_.lidar ? hal_.lidar->mount_height() : 0.0;
-  auto g = ground_box(r.value->box, p.snap->cameras[p.camera], p.snap->pose, p.snap->scan, mount, mapper_->grid(),
+  // The door's depth from the points above furniture height first (the
+  // nearest cluster in the whole box is often a table in front of the door),
+  // from all of them where the upper part of the box has too few.
+  hal::LidarScan upper;
+  upper.stamp = p.snap->scan.stamp;
+  const double lidar_z = p.snap->pose.z + mount;
+  for (const auto& q : p.snap->scan.points)
+    if (lidar_z + q.z >= kAboveFurnitureZ) upper.points.push_back(q);
+  auto g = ground_box(r.value->box, p.snap->cameras[p.camera], p.snap->pose, upper, mount, mapper_->grid(),
                       cfg_.grounding);
+  if (!g.ok || g.ray_fallback)
+    g = ground_box(r.value->box, p.snap->cameras[p.camera], p.snap->pose, p.snap->scan, mount, mapper_->grid(),
+                   cfg_.grounding);
   if (!g.ok || !cfg_.geofence.contains(g.position)) {
     emit(AgentEventKind::Fallback, "bad_grounding: door");
     return;
@@ -318,10 +352,10 @@ void Agent::on_place_selection(const Json& reply) {
   c.semantic = true;
   c.label = "room " + type;
   c.room_id = room;
-  bool moving = motion_.go_to(mapper_->grid(), pose_, c.position, 0.8);
+  bool moving = motion_.go_to(mapper_->grid(), pose_, c.position, kEntryToleranceM);
   if (!moving) {
     c.position = c.raw = region->centroid;
-    moving = motion_.go_to(mapper_->grid(), pose_, c.position, 0.8);
+    moving = motion_.go_to(mapper_->grid(), pose_, c.position, kEntryToleranceM);
   }
   if (moving) {
     goal_ = c;
@@ -334,21 +368,33 @@ void Agent::on_place_selection(const Json& reply) {
 
 // The free cell of a region, well inside it, nearest to the robot: where the
 // robot goes to enter the room (the centroid can lie in clutter or unknown).
+// Deeper in than the labelling margin where the room allows, so that a robot
+// that stops within its goal tolerance is still well inside.
 hal::Vec2 Agent::entry_point(const RoomRegion& region, CellIndex here) const {
   const GridMap& g = mapper_->grid();
-  long best = -1;
-  CellIndex pick{-1, -1};
-  for (int y = region.min_y; y <= region.max_y; ++y)
-    for (int x = region.min_x; x <= region.max_x; ++x) {
-      const long d = static_cast<long>(x - here.x) * (x - here.x) + static_cast<long>(y - here.y) * (y - here.y);
-      if (best >= 0 && d >= best) continue;
-      const CellIndex c{x, y};
-      if (g.at(c) != Cell::Free || !classified_rooms_.well_inside(g, c, region.id, kEnteredMarginM)) continue;
-      best = d;
-      pick = c;
-    }
-  if (best < 0) return region.centroid;
-  return g.to_world(pick);
+  // In the room's open middle first (clear of the walls it shares with other
+  // rooms: beside the doorway, behind the wall, is inside but sees little).
+  struct Tier {
+    double margin;
+    bool through_walls;
+  };
+  for (const Tier tier : {Tier{kEnteredMarginM + kEntryExtraMarginM, true}, Tier{kEnteredMarginM, true},
+                          Tier{kEnteredMarginM + kEntryExtraMarginM, false}, Tier{kEnteredMarginM, false}}) {
+    long best = -1;
+    CellIndex pick{-1, -1};
+    for (int y = region.min_y; y <= region.max_y; ++y)
+      for (int x = region.min_x; x <= region.max_x; ++x) {
+        const long d = static_cast<long>(x - here.x) * (x - here.x) + static_cast<long>(y - here.y) * (y - here.y);
+        if (best >= 0 && d >= best) continue;
+        const CellIndex c{x, y};
+        if (g.at(c) != Cell::Free || !classified_rooms_.well_inside(g, c, region.id, tier.margin, tier.through_walls))
+          continue;
+        best = d;
+        pick = c;
+      }
+    if (best >= 0) return g.to_world(pick);
+  }
+  return region.centroid;
 }
 
 void Agent::termination_tick() {

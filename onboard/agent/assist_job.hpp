@@ -11,6 +11,12 @@
 
 namespace dvlc::onboard {
 
+class GridMap;
+
+// The normal of the wall a door sits in, pointing to `toward`; with
+// `on_plane`, the door's position moved onto the wall's line (agent_assist.cpp).
+hal::Vec2 door_normal(const GridMap& map, hal::Vec2 door, hal::Vec2 toward, hal::Vec2* on_plane = nullptr);
+
 struct HandlePoint {
   double x = 0, y = 0, z = 0;  // world
 };

@@ -66,6 +66,7 @@ std::vector<AgentField> make_fields() {
       DVLC_FIELD("", perception_period_s, "perception_period_s", T::Double, Range::open_closed(0, 60), "s"),
       DVLC_FIELD("", room_update_period_s, "room_update_period_s", T::Double, Range::open_closed(0, 600), "s"),
       DVLC_FIELD("", state_period_s, "state_period_s", T::Double, Range::open_closed(0, 60), "s"),
+      DVLC_FIELD("", map_delta_period_s, "map_delta_period_s", T::Double, Range::open_closed(0, 60), "s"),
       DVLC_FIELD("", summary_period_s, "summary_period_s", T::Double, Range::open_closed(0, 600), "s"),
       DVLC_FIELD("", conflict_distance, "conflict_distance", T::Double, Range::closed(0, 20), "m"),
       DVLC_FIELD("", same_target_distance, "same_target_distance", T::Double, Range::closed(0, 20), "m"),

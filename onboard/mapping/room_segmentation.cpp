@@ -241,14 +241,25 @@ void attach_descriptions(const GridMap& map, RoomSegmentation& seg, const std::v
   }
 }
 
-bool RoomSegmentation::well_inside(const GridMap& g, CellIndex c, int room, double margin_m) const {
+bool RoomSegmentation::well_inside(const GridMap& g, CellIndex c, int room, double margin_m, bool through_walls) const {
   if (label_at(g, c) != room || room < 0) return false;
   const int r = std::max(0, static_cast<int>(std::ceil(margin_m / g.spec().resolution)));
   for (int dy = -r; dy <= r; ++dy)
     for (int dx = -r; dx <= r; ++dx) {
       if (dx * dx + dy * dy > r * r) continue;
       const CellIndex n{c.x + dx, c.y + dy};
-      if (g.at(n) == Cell::Free && label_at(g, n) != room) return false;
+      if (g.at(n) != Cell::Free || label_at(g, n) == room) continue;
+      // Another region's cell counts only where it is in sight: the room
+      // next door, behind a wall a cell thick, is not "near".
+      bool in_sight = true;
+      if (through_walls) return false;
+      const int steps = std::max(std::abs(dx), std::abs(dy));
+      for (int k = 1; k < steps && in_sight; ++k) {
+        const CellIndex m{c.x + static_cast<int>(std::lround(double(dx) * k / steps)),
+                          c.y + static_cast<int>(std::lround(double(dy) * k / steps))};
+        in_sight = g.at(m) != Cell::Occupied;
+      }
+      if (in_sight) return false;
     }
   return true;
 }

@@ -30,9 +30,12 @@ struct RoomSegmentation {
   std::vector<int> labels;  // per grid cell: room id, or -1
   int label_at(const GridMap& g, CellIndex c) const { return g.in_bounds(c) ? labels[g.index(c)] : -1; }
   // True when cell c is in room `room` and no free cell of another label lies
-  // within margin_m of it: a robot there has entered the room, it is not
-  // standing in a doorway that the region happens to reach past.
-  bool well_inside(const GridMap& g, CellIndex c, int room, double margin_m) const;
+  // in sight (no occupied cell between) within margin_m of it: a robot there
+  // has entered the room, it is not standing in a doorway that the region
+  // happens to reach past. The room behind a thin wall does not count, unless
+  // `through_walls` (then c is also margin_m clear of the walls it shares
+  // with other explored rooms: a goal in the room's open middle).
+  bool well_inside(const GridMap& g, CellIndex c, int room, double margin_m, bool through_walls = false) const;
 };
 
 RoomSegmentation segment_rooms(const GridMap& map, const RoomSegConfig& cfg);

@@ -35,8 +35,10 @@ inline bool rests_on(const hal::Image& img, const BoundingBox& blob, std::string
 // ring): the light dial's extent gives its centre and radii (an oblique view
 // is an ellipse), the dark pixels far out are the long minute hand, the
 // others near the hub the short hour hand. nullopt when there is no dial or
-// it is smaller than kMinDialRadius pixels (too far to read).
-constexpr int kMinDialRadius = 7;
+// it is smaller than kMinDialRadius pixels (too far to read: at a 9-pixel
+// radius, 3.6 m from a 0.4 m dial, the hour hand was read an hour off; a
+// robot that cannot read it yet goes closer).
+constexpr int kMinDialRadius = 10;
 std::optional<hal::ClockTime> read_clock(const hal::Image& img, const BoundingBox& blob);
 
 }  // namespace dvlc::onboard

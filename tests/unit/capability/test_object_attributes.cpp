@@ -70,6 +70,11 @@ TEST(ClockReadingLimits, TooFarOrNoDialGivesNothing) {
   const auto clocks = blobs_of(img, "clock");
   ASSERT_EQ(clocks.size(), 1u);
   EXPECT_FALSE(onboard::read_clock(img, clocks[0].box));
+  // 3.6 m: the dial is seen, but too small to tell the hour (refused, not misread).
+  const auto& mid = far.look(3.0, 2.2, 1.5, M_PI / 2);
+  const auto mid_clocks = blobs_of(mid, "clock");
+  ASSERT_EQ(mid_clocks.size(), 1u);
+  EXPECT_FALSE(onboard::read_clock(mid, mid_clocks[0].box));
   test::Scene plain("  - {name: clock, class: clock, position: [3.0, 5.85], size: [0.4, 0.1], height: 1.8}");
   const auto& img2 = plain.look(3.0, 4.55, 1.6, M_PI / 2);
   const auto c2 = blobs_of(img2, "clock");

@@ -52,6 +52,12 @@ TEST(RoomSegmentation, WellInsideOnlyAwayFromTheDoorway) {
   // Beside the wall (not the door) the other side's cells are behind a wall,
   // but within the margin: the test is deliberately conservative.
   EXPECT_TRUE(seg.well_inside(g, g.to_cell(7.5, 3.0), right, 0.8));
+  // Close to the shared wall, away from the door: the room next door is
+  // within the margin but behind the wall, so the robot is inside its room
+  // (a 4 m wide garage had no such cell left near its walls before).
+  EXPECT_TRUE(seg.well_inside(g, g.to_cell(4.55, 1.5), left, 0.8));
+  // The same distance from the wall, in front of the doorway: in sight.
+  EXPECT_FALSE(seg.well_inside(g, g.to_cell(4.55, 3.0), left, 0.8));
   EXPECT_FALSE(seg.well_inside(g, g.to_cell(0.5, 0.5), -1, 0.8));  // unknown
 }
 
