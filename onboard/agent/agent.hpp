@@ -160,6 +160,7 @@ class Agent {
   std::vector<Candidate> current_candidates();
   void choose_target(std::vector<Candidate> cands);
   void on_exploration(const Json& reply);
+  void ask_ahead();
   bool conflicts(hal::Vec2 p) const;
   void go_explore(const Candidate& c);
   void explore_geometric();  // the greedy choice (baseline; model unavailable)
@@ -247,9 +248,18 @@ class Agent {
     RoomClassificationRequest req;
   };
   std::optional<RoomCheck> room_check_;
-  std::vector<std::pair<std::string, hal::Vec2>> not_rooms_;
+  struct RuledOut {
+    std::string type;
+    hal::Vec2 at;
+    double until_s;  // a conclusive "not it" lasts; an "Unknown" only a while
+  };
+  std::vector<RuledOut> not_rooms_;
   std::vector<Candidate> offered_;
   double goal_started_s_ = -1;
+  // Look-ahead exploration decision (dvlc): asked for while the robot is
+  // still on its way to the current goal, kept until it arrives.
+  bool lookahead_asked_ = false;
+  std::optional<Json> lookahead_reply_;
   double last_perception_s_ = -1e9, last_rooms_s_ = -1e9, last_state_s_ = -1e9, last_delta_s_ = -1e9, last_summary_s_ = -1e9;
   double last_termination_s_ = -1e9, last_candidates_sent_s_ = -1e9, wait_until_s_ = -1;
   size_t found_at_last_termination_ = 0;

@@ -28,6 +28,7 @@ constexpr int kMaxRequestAttempts = 6;
 // A helper whose job at a door failed takes other requests first: it declines
 // that door for this long (another door may be the one that is really there).
 constexpr double kFailedDoorCooldownS = 60.0;
+constexpr int kMaxOwnDoorAttempts = 3;  // jobs a manipulator starts on a door it saw itself
 constexpr double kDefaultHandleHeight = 1.0;
 
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
@@ -436,7 +437,9 @@ void Agent::requests_tick() {
     double nearest = std::numeric_limits<double>::infinity();
     for (auto& d : doors_) {
       const bool own = d.requester == cfg_.self.id;
-      const bool waiting = d.state == DoorState::Requested || (own && d.state == DoorState::Seen);
+      // Its own door after failed jobs: a few more tries, each after the cooldown.
+      const bool waiting = d.state == DoorState::Requested ||
+                           (own && d.state == DoorState::Seen && d.attempts < kMaxOwnDoorAttempts);
       if (!waiting || d.requester < 0 || t - d.failed_s < kFailedDoorCooldownS) continue;
       const double r = dist(d.position, {pose_.x, pose_.y});
       if (r < nearest) nearest = r, pick = &d;
@@ -450,6 +453,7 @@ void Agent::requests_tick() {
         emit(AgentEventKind::AssistAccept, "open_door", pick->position);
         count_step("assist");
       } else {
+        ++pick->attempts;
         set_mode(Mode::Execute);
         count_step("execute");
       }

@@ -18,6 +18,7 @@ namespace dvlc::onboard {
 namespace {
 constexpr double kBlacklistS = 90.0;
 constexpr double kRepeatedBlacklistS = 600.0;
+constexpr double kLookaheadM = 2.0;  // the next target is asked for this far from the current one
 constexpr double kCoverageRadius = 4.0;
 constexpr double kRoomCheckMarginM = 0.8;  // a room is checked from this far inside it
 constexpr double kOpenedDoorCueDepthM = 2.0;  // the cue beyond an opened door
@@ -122,7 +123,10 @@ void Agent::explore_tick() {
   if (job_) return;
   if (goal_) {
     const auto st = motion_.status();
-    if (st == MotionStatus::Moving && t - goal_started_s_ < cfg_.goal_timeout_s) return;
+    if (st == MotionStatus::Moving && t - goal_started_s_ < cfg_.goal_timeout_s) {
+      ask_ahead();
+      return;
+    }
     // A cue once reached (or given up) is not offered again for a while:
     // what it promised is seen from there, or cannot be seen at all.
     // One that was reached (or given up) before and is still offered shows
@@ -155,6 +159,16 @@ void Agent::explore_tick() {
     link_.publish(GoalMsg{false, {}});
     if (mode_ == Mode::Execute) set_mode(Mode::Explore);
   }
+  if (lookahead_reply_ && !in_flight("explore")) {
+    // Decided on the way here: taken now, unless what it chose has been
+    // seen meanwhile (then decided again, on the map as it is).
+    const Json reply = std::move(*lookahead_reply_);
+    lookahead_reply_.reset();
+    lookahead_asked_ = false;
+    on_exploration(reply);
+    if (goal_ || job_) return;
+  }
+  lookahead_asked_ = lookahead_asked_ && in_flight("explore");
   if (in_flight("explore") || t < wait_until_s_) return;
 
   cycle_meter_.begin();  // report.json decision_cycle_ms: thread CPU time of the cycle's compute
@@ -178,6 +192,26 @@ void Agent::explore_tick() {
     return;
   }
   choose_target(std::move(cands));  // the cycle closes with the A* of go_explore
+}
+
+// The next exploration target is asked for kLookaheadM before the current
+// one is reached, so that the model's latency overlaps the last stretch of
+// travel instead of leaving the robot standing at its goal. Candidates within
+// kLookaheadM of the current goal are left out (that area is about to be
+// seen). The geometric baseline decides at once and needs none of this.
+void Agent::ask_ahead() {
+  if (cfg_.policy == Policy::Greedy || lookahead_asked_ || !goal_ || job_ || in_flight("explore")) return;
+  if (goal_->semantic) return;  // a target or a room: what comes next depends on it
+  if (dist(goal_->position, {pose_.x, pose_.y}) > kLookaheadM) return;
+  std::vector<Candidate> cands;
+  for (auto& c : current_candidates())
+    if (dist(c.position, goal_->position) > kLookaheadM) cands.push_back(c);
+  if (cands.empty()) return;
+  for (size_t i = 0; i < cands.size(); ++i) cands[i].id = static_cast<int>(i);
+  lookahead_asked_ = true;
+  lookahead_reply_.reset();
+  cycle_meter_.begin();
+  choose_target(std::move(cands));
 }
 
 void Agent::explore_geometric() {
@@ -219,7 +253,12 @@ void Agent::choose_target(std::vector<Candidate> cands) {
 }
 
 void Agent::on_exploration(const Json& reply) {
-  if (job_ || goal_) return;
+  if (job_) return;
+  if (goal_) {
+    if (lookahead_asked_) lookahead_reply_ = reply;  // taken on arrival
+    return;
+  }
+  lookahead_asked_ = false;
   ExplorationRequest offered;
   for (const auto& c : offered_) offered.candidate_ids.push_back(c.id);
   auto r = parse_exploration(reply, offered);
@@ -232,6 +271,7 @@ void Agent::on_exploration(const Json& reply) {
   for (const auto& c : offered_)
     if (c.id == r.value->explore_area_id) chosen = &c;
   if (!chosen) return;
+  if (!chosen->semantic && expected_coverage(mapper_->grid(), chosen->position, kCoverageRadius) < 1.0) return;
   if (conflicts(chosen->position)) {
     // A teammate is headed there: take the nearest sufficiently separated
     // alternative, or wait for the next map update.

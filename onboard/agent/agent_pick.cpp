@@ -23,6 +23,8 @@ constexpr double kLocateRange = 1.4;       // first look from here: the LiDAR st
 constexpr double kMaxReach = 0.68;         // creep closer when farther than this (m)
 constexpr double kPreGraspLift = 0.10;     // approach the object from this far above (m)
 constexpr double kCreepSpeed = 0.08;       // m/s
+constexpr double kCreepLimitS = 6.0;        // edging closer this long without reach: another side
+constexpr int kMaxPickApproaches = 3;
 constexpr double kPickRetryS = 25.0;
 constexpr int kMaxPickRequests = 6;
 constexpr double kJointTolerance = 0.03;   // rad
@@ -280,6 +282,23 @@ void Agent::pick_tick() {
         const double bx = c * wx + s * wy, by = -s * wx + c * wy, bz = job_->object_z - pose_.z;
         if (!motion_.face(pose_, std::atan2(wy, wx), 0.04)) return;
         if (std::hypot(bx, by) > kMaxReach) {
+          if (t - job_->stage_started_s > kCreepLimitS && job_->approach_attempts < kMaxPickApproaches) {
+            // Edging closer got nowhere (a table edge or a chair in the
+            // way): stand off on another side of the object and try again.
+            ++job_->approach_attempts;
+            hal_.base->stop();
+            const double ang = (job_->approach_attempts % 2 ? 0.7 : -0.7) * ((job_->approach_attempts + 1) / 2);
+            const double dx = pose_.x - job_->door.x, dy = pose_.y - job_->door.y;
+            const double n = std::max(1e-6, std::hypot(dx, dy));
+            const hal::Vec2 back{(dx * std::cos(ang) - dy * std::sin(ang)) / n, (dx * std::sin(ang) + dy * std::cos(ang)) / n};
+            job_->normal = back;
+            job_->approach = {job_->door.x + kPickStandOff * back.x, job_->door.y + kPickStandOff * back.y};
+            trace(cfg_.self.id, t, "pick: out of reach at (%.2f, %.2f), approaching from (%.2f, %.2f)", pose_.x, pose_.y,
+                  job_->approach.x, job_->approach.y);
+            next(S::Navigate);
+            motion_.go_to(mapper_->grid(), pose_, job_->approach, 0.35);
+            return;
+          }
           hal_.base->command(kCreepSpeed, 0);  // edge closer; a contact stops the body
           return;
         }

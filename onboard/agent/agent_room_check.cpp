@@ -4,8 +4,10 @@
 // are also re-segmented as the map grows, and descriptions move with them.
 // So a robot that has entered the room it was sent to looks again: a fresh
 // panorama, classified on its own, must give the same type before the room is
-// reported. Where it does not, that type is not sought in that region again.
+// reported. Where it does not, that type is not sought in that region again
+// (for kInconclusiveCheckS only when the panorama looked like nothing).
 #include <cmath>
+#include <limits>
 
 #include "onboard/agent/agent.hpp"
 #include "onboard/agent/scene_objects.hpp"
@@ -17,6 +19,7 @@ namespace {
 constexpr double kCheckTimeoutS = 25.0;   // no fresh panorama by then: given up
 constexpr double kCheckPoseM = 1.0;       // the panorama must be taken here
 constexpr double kRuledOutRadiusM = 2.0;  // a rejected place near a region's centre rules it out
+constexpr double kInconclusiveCheckS = 90.0;  // an "Unknown" check rules the place out this long
 }  // namespace
 
 void Agent::start_room_check(const std::string& type) {
@@ -53,7 +56,11 @@ void Agent::on_room_check(const Json& reply) {
   const std::string seen = r.value->results.empty() ? "Unknown" : r.value->results.front().area_type;
   if (seen != check.type) {
     trace(cfg_.self.id, now_s(), "room check: not the %s (looks like %s)", check.type.c_str(), seen.c_str());
-    not_rooms_.emplace_back(check.type, check.at);
+    // "Unknown" is no answer (too little seen from here): ruled out only for
+    // a while, so that the room is checked again, from elsewhere, later.
+    const bool inconclusive = seen == "Unknown";
+    not_rooms_.push_back({check.type, check.at,
+                          inconclusive ? now_s() + kInconclusiveCheckS : std::numeric_limits<double>::infinity()});
     return;
   }
   const Mode back = mode_;
@@ -63,8 +70,8 @@ void Agent::on_room_check(const Json& reply) {
 }
 
 bool Agent::ruled_out(const std::string& type, int room) const {
-  for (const auto& [t, at] : not_rooms_) {
-    if (t != type) continue;
+  for (const auto& [t, at, until] : not_rooms_) {
+    if (t != type || now_s() > until) continue;
     if (classified_rooms_.label_at(mapper_->grid(), mapper_->grid().to_cell(at.x, at.y)) == room) return true;
     for (const auto& r : classified_rooms_.rooms)
       if (r.id == room && std::hypot(r.centroid.x - at.x, r.centroid.y - at.y) < kRuledOutRadiusM) return true;

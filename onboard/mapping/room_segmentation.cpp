@@ -227,16 +227,22 @@ void attach_descriptions(const GridMap& map, RoomSegmentation& seg, const std::v
       seg.rooms[static_cast<size_t>(l)].description = pd.description;
     }
   }
-  // A room with none inside takes the nearest description that lies in no room.
-  for (size_t k = 0; k < seg.rooms.size(); ++k) {
-    if (inside_found[k]) continue;
-    for (const auto& pd : d) {
-      if (seg.label_at(map, map.to_cell(pd.position.x, pd.position.y)) >= 0) continue;
+  // A description that lies in no room (made in a doorway or a corridor) goes
+  // to the one room without a description of its own that it is nearest to:
+  // one corridor view through a garage door once labelled three rooms as the
+  // garage.
+  for (const auto& pd : d) {
+    if (seg.label_at(map, map.to_cell(pd.position.x, pd.position.y)) >= 0) continue;
+    size_t nearest = seg.rooms.size();
+    double nearest_dist = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < seg.rooms.size(); ++k) {
+      if (inside_found[k]) continue;
       const double dist = rect_dist(seg.rooms[k], pd.position);
-      if (dist < best[k]) {
-        best[k] = dist;
-        seg.rooms[k].description = pd.description;
-      }
+      if (dist < nearest_dist) nearest_dist = dist, nearest = k;
+    }
+    if (nearest < seg.rooms.size() && nearest_dist < best[nearest]) {
+      best[nearest] = nearest_dist;
+      seg.rooms[nearest].description = pd.description;
     }
   }
 }

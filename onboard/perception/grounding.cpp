@@ -17,6 +17,7 @@
 namespace dvlc::onboard {
 
 namespace {
+constexpr double kMinFloorElevation = 0.05;  // rad below the horizon for a floor range
 
 double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -183,12 +184,21 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   }
 
   // Too few points (or no cluster): the map along the box centre's bearing.
+  // Where the box's lower edge lies below the horizon, the object stands on
+  // something at most as far as the floor seen at that row: a bag on the
+  // floor below a drone's lowest LiDAR ring is that near, not at the far
+  // wall the ray reaches (seen: 9.8 m for a backpack 2.3 m away).
   const auto hit = cast_map_ray(map, {body.x, body.y}, r.bearing, cfg.max_range);
-  if (!hit) return r;
+  const double bottom = pixel_elevation(camera, box.y_max - 0.5);
+  double floor_range = std::numeric_limits<double>::infinity();
+  if (bottom < -kMinFloorElevation) floor_range = camera_z / std::tan(-bottom);
+  const double ray_range = hit ? std::hypot(hit->x - body.x, hit->y - body.y) : floor_range;
+  if (!hit && !(floor_range <= cfg.max_range)) return r;
   r.ok = true;
   r.ray_fallback = true;
-  r.position = *hit;
-  r.range = std::hypot(hit->x - body.x, hit->y - body.y);
+  r.range = std::min(ray_range, floor_range);
+  r.position = {body.x + r.range * std::cos(r.bearing), body.y + r.range * std::sin(r.bearing)};
+  if (hit && ray_range <= floor_range) r.position = *hit;
   r.z = camera_z + r.range * std::tan(elevation);
   return r;
 }

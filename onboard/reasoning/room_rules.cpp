@@ -106,7 +106,24 @@ std::string classify_objects(const std::vector<std::string>& classes, double wid
       std::set_intersection(allowed.begin(), allowed.end(), s.begin(), s.end(), std::inserter(keep, keep.end()));
       allowed = std::move(keep);
     }
-    if (allowed.empty()) return "Unknown";
+    if (allowed.empty()) {
+      // One stray object (a cart in the corridor, seen through the door)
+      // against several that agree: the type that at least two indicative
+      // objects and twice as many as the rest point to wins; otherwise
+      // there is no telling.
+      std::string top;
+      int top_k = 0, top_w = 0;
+      for (auto type : room_types()) {  // fixed order: deterministic
+        const std::string t(type);
+        int k = 0;
+        for (const auto& c : compat) k += static_cast<int>(c.count(t));
+        const int w = score.count(t) ? score[t] : 0;
+        if (k > top_k || (k == top_k && w > top_w)) top = t, top_k = k, top_w = w;
+      }
+      const int rest = static_cast<int>(compat.size()) - top_k;
+      if (top_k >= 2 && top_k >= 2 * rest) return top;
+      return "Unknown";
+    }
   } else {
     for (const auto& [t, w] : score) allowed.insert(t);
   }

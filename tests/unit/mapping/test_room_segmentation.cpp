@@ -94,6 +94,8 @@ TEST(RoomSegmentation, DescriptionsAttachToTheirRoom) {
   RoomSegmentation seg2 = segment_rooms(g, RoomSegConfig{});
   attach_descriptions(g, seg2, {{{11.0, 3.0}, "outside, east"}});
   EXPECT_EQ(seg2.rooms[static_cast<size_t>(seg2.label_at(g, g.to_cell(8, 3)))].description, "outside, east");
+  // One view from outside describes one room, the nearest: not the far one too.
+  EXPECT_EQ(seg2.rooms[static_cast<size_t>(seg2.label_at(g, g.to_cell(3, 3)))].description, "");
 }
 
 }  // namespace

@@ -213,6 +213,27 @@ TEST(Grounding, TooFewPointsFallsBackToTheMapRay) {
   EXPECT_NEAR(r.z, 1.4, 0.3);
 }
 
+// A bag on the floor 2.3 m ahead of a drone at 1.2 m: no LiDAR point lands
+// in its box (all rings pass above it), and the ray through the map reaches
+// the wall 4 m on. The box's lower edge, below the horizon, puts it where the
+// floor is seen at that row instead.
+TEST(Grounding, FloorObjectWithoutPointsIsPlacedWhereItMeetsTheFloor) {
+  const hal::Pose body{1.0, 2.8, 1.2, 0.0};
+  const auto cam = camera(0);
+  const Box3 bag{3.3, 3.6, 2.65, 2.95, 0.0, 0.5};
+  const auto box = image_box(cam, body, bag);
+  const auto r = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{});
+  ASSERT_TRUE(r.ok);
+  EXPECT_TRUE(r.ray_fallback);
+  std::printf("floor fallback: (%.3f, %.3f), range %.2f (the wall ray: 4.0)\n", r.position.x, r.position.y, r.range);
+  EXPECT_LT(dist(r.position, 3.45, 2.8), 0.35) << r.position.x << "," << r.position.y;
+  // Without a map it still has the floor.
+  const auto f = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, GridMap(GridSpec{0, 0, 0.1, 80, 60}),
+                            GroundingConfig{});
+  ASSERT_TRUE(f.ok);
+  EXPECT_NEAR(f.range, r.range, 1e-9);
+}
+
 TEST(Grounding, NeitherLidarNorMapGivesNotOk) {
   const hal::Pose body{1.0, 2.0, 0.0, 0.35};
   const auto cam = camera(0);

@@ -16,6 +16,9 @@ TEST(RoomRules, SparseNeedsUnambiguousEvidence) {
   EXPECT_EQ(type_of(3, 3, {"bathtub,1,1", "sink,2,1"}), "Bathroom");
   EXPECT_EQ(type_of(4, 4, {"sink,1,1"}), "Unknown") << "a sink alone is ambiguous";
   EXPECT_EQ(type_of(4, 4, {"bed,1,1", "stove,2,2"}), "Unknown") << "conflicting evidence";
+  EXPECT_EQ(type_of(4, 4, {"toilet,1,1", "sink,2,1", "medical_cart,3,3"}), "Toilet")
+      << "two that agree outweigh one stray (a cart seen through the door)";
+  EXPECT_EQ(type_of(4, 4, {"bed,1,1", "stove,2,2", "medical_cart,3,3"}), "Unknown") << "no two agree";
   EXPECT_EQ(type_of(4, 4, {"chair,1,1", "plant,2,2"}), "Unknown") << "neutral objects only";
   EXPECT_EQ(type_of(4, 4, {}), "Unknown");
   EXPECT_EQ(type_of(6, 5, {"car,3,2", "toolbox,1,1"}), "Garage");
