@@ -168,6 +168,9 @@ class Agent {
   void assist_tick();
   void on_assist_request(int from, const AssistRequestMsg& m);
   void start_job(const DoorRecord& door, uint32_t request_id, int requester);
+  // Takes a teammate's request for a door: accept it, then start the job.
+  void accept_door_request(DoorRecord& door, uint32_t request_id, int requester, const std::string& capability,
+                           hal::Vec2 at);
   void finish_job(bool success);
   void on_handle_grounding(const Pending& p, const Json& reply);
   void on_door_check(const Pending& p, const Json& reply);

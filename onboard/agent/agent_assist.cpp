@@ -137,13 +137,18 @@ void Agent::on_assist_request(int from, const AssistRequestMsg& m) {
       }
   }
   if (chosen != cfg_.self.id) return;
-  link_.publish(AssistAcceptMsg{m.request_id, from});
-  history_.add(cfg_.self.id, "accepted " + m.capability + " request of robot " + std::to_string(from));
-  emit(AgentEventKind::AssistAccept, m.capability, m.position);
-  d->state = DoorState::Assigned;
-  d->helper = cfg_.self.id;
+  accept_door_request(*d, m.request_id, from, m.capability, m.position);
+}
+
+void Agent::accept_door_request(DoorRecord& door, uint32_t request_id, int requester, const std::string& capability,
+                                hal::Vec2 at) {
+  link_.publish(AssistAcceptMsg{request_id, requester});
+  history_.add(cfg_.self.id, "accepted " + capability + " request of robot " + std::to_string(requester));
+  emit(AgentEventKind::AssistAccept, capability, at);
+  door.state = DoorState::Assigned;
+  door.helper = cfg_.self.id;
   count_step("assist");
-  start_job(*d, m.request_id, from);
+  start_job(door, request_id, requester);
 }
 
 void Agent::start_job(const DoorRecord& door, uint32_t request_id, int requester) {
@@ -444,19 +449,14 @@ void Agent::requests_tick() {
       const double r = dist(d.position, {pose_.x, pose_.y});
       if (r < nearest) nearest = r, pick = &d;
     }
-    if (pick) {
+    if (pick && pick->requester != cfg_.self.id) {
+      accept_door_request(*pick, pick->request_id, pick->requester, "open_door", pick->position);
+    } else if (pick) {
       pick->state = DoorState::Assigned;
       pick->helper = cfg_.self.id;
-      if (pick->requester != cfg_.self.id) {
-        link_.publish(AssistAcceptMsg{pick->request_id, pick->requester});
-        history_.add(cfg_.self.id, "accepted open_door request of robot " + std::to_string(pick->requester));
-        emit(AgentEventKind::AssistAccept, "open_door", pick->position);
-        count_step("assist");
-      } else {
-        ++pick->attempts;
-        set_mode(Mode::Execute);
-        count_step("execute");
-      }
+      ++pick->attempts;
+      set_mode(Mode::Execute);
+      count_step("execute");
       start_job(*pick, pick->request_id, pick->requester);
     }
   }
