@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <opencv2/core.hpp>
 #include <ctime>
+#include <sys/resource.h>
 #include <memory>
 #include <stdexcept>
 
@@ -49,7 +50,7 @@ constexpr double kSpeed = 1.0;          // m/s along the route
 constexpr double kScanPeriod = 0.25;    // 4 Hz
 constexpr double kCyclePeriod = 2.0;    // sim seconds between decisions
 constexpr double kCoverageRadius = 4.0; // as the agent
-constexpr int kCycles = 150;
+constexpr int kCycles = 500;
 
 // CPU time of this thread (ms).
 double cpu_ms() {
@@ -151,6 +152,7 @@ CycleParts decide(Robot& me, Robot& mate, const onboard::CandidateConfig& cc, co
     }
   }
 
+  rusage ru0{}; getrusage(RUSAGE_SELF, &ru0);
   const double t2 = cpu_ms();
   onboard::MinimapInput in;
   in.map = &map;
@@ -162,6 +164,7 @@ CycleParts decide(Robot& me, Robot& mate, const onboard::CandidateConfig& cc, co
   auto img = onboard::MinimapRenderer{}.render(in);
   benchmark::DoNotOptimize(img.rgb.data());
   p.minimap = ms_since(t2);
+  { rusage ru1{}; getrusage(RUSAGE_SELF, &ru1); if (p.minimap > 1.5) std::printf("mm %.3f faults %ld brkfaults? %p\n", p.minimap, ru1.ru_minflt - ru0.ru_minflt, (void*)img.rgb.data()); }
 
   const double t3 = cpu_ms();
   if (best) {
@@ -273,6 +276,14 @@ void BM_DecisionCycleHome(benchmark::State& st) {
   std::printf("   of which segmentation p50 %7.3f ms  p99 %7.3f ms\n", pct(seg, 0.5), pct(seg, 0.99));
   std::printf("  mini-map    p50 %7.3f ms  p99 %7.3f ms\n", pct(mm, 0.5), pct(mm, 0.99));
   std::printf("  A*          p50 %7.3f ms  p99 %7.3f ms\n", pct(as, 0.5), pct(as, 0.99));
+  // The slowest cycles, part by part: what the p99 is made of.
+  std::vector<const CycleParts*> slow;
+  for (const auto& p : samples) slow.push_back(&p);
+  std::sort(slow.begin(), slow.end(), [](const CycleParts* x, const CycleParts* y) { return x->total > y->total; });
+  std::printf("  slowest cycles (total = fusion + candidates + mini-map + A*):\n");
+  for (size_t i = 0; i < std::min<size_t>(8, slow.size()); ++i)
+    std::printf("    cycle %3zu: %7.3f ms = %6.3f + %6.3f + %6.3f + %6.3f\n", static_cast<size_t>(slow[i] - samples.data()), slow[i]->total, slow[i]->fusion, slow[i]->candidates,
+                slow[i]->minimap, slow[i]->astar);
   std::fflush(stdout);
 }
 BENCHMARK(BM_DecisionCycleHome)->Iterations(kCycles)->UseManualTime()->Unit(benchmark::kMillisecond);
