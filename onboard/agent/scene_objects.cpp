@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "hal/object_vocabulary.hpp"
+#include "onboard/reasoning/task_language.hpp"
 
 namespace dvlc::onboard {
 
@@ -13,7 +14,7 @@ std::vector<std::string> mentioned_objects(const std::string& text) {
   std::vector<const hal::ObjectClass*> classes;
   for (const auto& c : hal::object_classes()) classes.push_back(&c);
   std::sort(classes.begin(), classes.end(), [](auto* a, auto* b) { return a->label.size() > b->label.size(); });
-  std::string low = text;
+  std::string low = observed_text(text);  // not the task's progress, not teammates' reports
   std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return std::tolower(c); });
   auto boundary = [&](size_t i) { return i >= low.size() || !std::isalpha(static_cast<unsigned char>(low[i])); };
   std::vector<std::string> out;

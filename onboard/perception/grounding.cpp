@@ -18,6 +18,10 @@ namespace dvlc::onboard {
 
 namespace {
 constexpr double kMinFloorElevation = 0.05;  // rad below the horizon for a floor range
+// The box's bottom band (rows), where a cluster is taken for an occluder or a
+// support when another shows above it: this share of the box, at least this
+// many pixels.
+constexpr double kBottomBandFraction = 0.15, kBottomBandMinPx = 1.5;
 
 double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -113,7 +117,7 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
 
   // The frustum: world points whose projection falls inside the box.
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
-  std::vector<double> cloud_u;  // image column of each frustum point
+  std::vector<double> cloud_u, cloud_v;  // image column and row of each frustum point
   const double cy = std::cos(body.yaw), sy = std::sin(body.yaw);
   const double lidar_z = body.z + lidar_mount_height;
   for (const auto& p : scan.points) {
@@ -126,6 +130,7 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
     if (!ip || ip->u < box.x_min || ip->u > box.x_max || ip->v < box.y_min || ip->v > box.y_max) continue;
     cloud->push_back(pcl::PointXYZ(static_cast<float>(wx), static_cast<float>(wy), static_cast<float>(wz)));
     cloud_u.push_back(ip->u);
+    cloud_v.push_back(ip->v);
   }
   r.points = static_cast<int>(cloud->size());
 
@@ -145,21 +150,32 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
     // edge (a wall end beside a doorway, a chair leg) spans a sliver. The
     // nearest of the clusters spanning at least half as much as the widest
     // one is the object (a wall behind it may span as much, but is farther).
-    std::vector<double> coverage(clusters.size(), 0.0);
+    // A cluster seen only along the box's bottom edge is what stands in
+    // front of the object's lower part (a chair's top before a bag on the
+    // floor behind it) or what it rests on: when another cluster shows
+    // higher up inside the box, that one is the object.
+    std::vector<double> coverage(clusters.size(), 0.0), top_v(clusters.size(), 0.0);
     double widest = 0;
     for (size_t k = 0; k < clusters.size(); ++k) {
-      double u0 = std::numeric_limits<double>::infinity(), u1 = -u0;
+      double u0 = std::numeric_limits<double>::infinity(), u1 = -u0, v0 = u0;
       for (int i : clusters[k].indices) {
         u0 = std::min(u0, cloud_u[static_cast<size_t>(i)]);
         u1 = std::max(u1, cloud_u[static_cast<size_t>(i)]);
+        v0 = std::min(v0, cloud_v[static_cast<size_t>(i)]);
       }
       coverage[k] = (u1 - u0) / box.width();
+      top_v[k] = v0;
       widest = std::max(widest, coverage[k]);
     }
+    const double bottom_band = box.y_max - std::max(kBottomBandMinPx, kBottomBandFraction * box.height());
+    bool any_inside = false;
+    for (size_t k = 0; k < clusters.size(); ++k)
+      if (coverage[k] >= cfg.min_relative_coverage * widest && top_v[k] < bottom_band) any_inside = true;
     double best_range = std::numeric_limits<double>::infinity();
     for (size_t k = 0; k < clusters.size(); ++k) {
       const auto& cl = clusters[k];
       if (coverage[k] < cfg.min_relative_coverage * widest) continue;
+      if (any_inside && top_v[k] >= bottom_band) continue;
       std::vector<double> ranges, heights;
       ranges.reserve(cl.indices.size());
       heights.reserve(cl.indices.size());

@@ -44,13 +44,13 @@ double crowd(int u, int v, const std::vector<MinimapReading::Mark>& marks, doubl
   return c;
 }
 
-// +1 related to the task, -1 said to lack the targets, 0 neither.
-int room_relevance(const std::string& desc, const TaskSpec& spec) {
-  if (desc.empty() || spec.empty()) return 0;
-  const auto tokens = tokenize(desc);
+// One sentence: +1 related to the task, -1 said to lack the targets, 0 neither.
+int sentence_relevance(const std::string& sentence, const TaskSpec& spec) {
+  const auto tokens = tokenize(sentence);
   auto has = [&](std::string_view w) { return std::find(tokens.begin(), tokens.end(), w) != tokens.end(); };
-  const bool negation = has("no") || has("without") || has("lacks") || has("lacking") || has("nothing") || has("none");
-  const auto mentions = find_mentions(desc);
+  const bool negation = has("no") || has("without") || has("lacks") || has("lacking") || has("none") ||
+                        (has("nothing") && !has("notable"));
+  const auto mentions = find_mentions(sentence);
   std::set<std::string> classes, types;
   std::vector<std::string> class_list;
   for (const auto& m : mentions) {
@@ -71,6 +71,28 @@ int room_relevance(const std::string& desc, const TaskSpec& spec) {
   }
   if (negation && (related || has("target") || has("targets") || has("relevant"))) return -1;
   return related ? 1 : 0;
+}
+
+// A room's description: +1 related to the task, -1 said to lack the targets,
+// 0 neither. Only what the description says is seen counts (the task's
+// progress and teammates' reports name objects that are elsewhere), and each
+// sentence is read on its own ("Photo 1: a sofa. Photo 2: no laptop." is
+// not a room with a sofa-less laptop); one related sentence wins.
+int room_relevance(const std::string& desc, const TaskSpec& spec) {
+  if (desc.empty() || spec.empty()) return 0;
+  const std::string seen = observed_text(desc);
+  int out = 0;
+  size_t start = 0;
+  for (size_t i = 0; i <= seen.size(); ++i) {
+    const bool end = i == seen.size() || ((seen[i] == '.' || seen[i] == '!' || seen[i] == '?' || seen[i] == ';') &&
+                                          (i + 1 == seen.size() || seen[i + 1] == ' '));
+    if (!end) continue;
+    const int r = sentence_relevance(seen.substr(start, i - start), spec);
+    start = i + 1;
+    if (r > 0) return 1;
+    out = std::min(out, r);
+  }
+  return out;
 }
 
 }  // namespace

@@ -205,6 +205,45 @@ std::vector<std::string> tokenize(std::string_view text) {
   return out;
 }
 
+std::string observed_text(std::string_view statement) {
+  // Word sequences of sentences about the task rather than the view.
+  static const std::vector<std::vector<std::string_view>> kProgress = {
+      {"to", "do"},      {"not", "yet"},     {"yet", "to"},        {"remaining"},       {"remain"},
+      {"remains"},       {"left", "to"},     {"need", "to"},       {"needs", "to"},     {"still", "need"},
+      {"looking", "for"}, {"searching", "for"}, {"search", "for"}, {"task"},            {"mission"},
+      {"subtask"}};
+  auto about_task = [](const std::vector<std::string>& t) {
+    for (size_t i = 0; i < t.size(); ++i) {
+      if (t[i] == "robot" && i + 1 < t.size() && std::isdigit(static_cast<unsigned char>(t[i + 1][0])))
+        return true;  // a teammate's report
+      for (const auto& phrase : kProgress) {
+        if (i + phrase.size() > t.size()) continue;
+        bool match = true;
+        for (size_t k = 0; k < phrase.size() && match; ++k) match = t[i + k] == phrase[k];
+        if (match) return true;
+      }
+    }
+    return false;
+  };
+  std::string out;
+  size_t start = 0;
+  for (size_t i = 0; i <= statement.size(); ++i) {
+    const bool end = i == statement.size() || statement[i] == '\n' ||
+                     ((statement[i] == '.' || statement[i] == '!' || statement[i] == '?' || statement[i] == ';') &&
+                      (i + 1 == statement.size() || std::isspace(static_cast<unsigned char>(statement[i + 1]))));
+    if (!end) continue;
+    const std::string_view sentence = statement.substr(start, std::min(i + 1, statement.size()) - start);
+    start = i + 1;
+    const auto tokens = tokenize(sentence);
+    if (tokens.empty() || about_task(tokens)) continue;
+    size_t a = 0;
+    while (a < sentence.size() && std::isspace(static_cast<unsigned char>(sentence[a]))) ++a;
+    if (!out.empty()) out += ' ';
+    out += sentence.substr(a);
+  }
+  return out;
+}
+
 std::string singular(std::string_view word) {
   static const std::map<std::string_view, std::string_view> kIrregular = {
       {"people", "person"}, {"persons", "person"}, {"men", "man"},         {"women", "woman"},

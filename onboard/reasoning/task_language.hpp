@@ -72,6 +72,14 @@ std::string class_label(std::string_view object_class);
 // The room type an object class most indicates ("" if none).
 std::string room_hint(std::string_view object_class);
 
+// The sentences of a scene statement that say what is seen: a sentence on
+// the task's progress ("Still to do: the laptop.", "The task is not yet
+// done.") or a
+// teammate's report ("Robot 1: found a cup at (2.0, 3.1).") names objects
+// that are not in view, and is dropped. Sentences end at '.', '!', '?' or
+// ';' followed by a space or the end (decimals stay whole) or at a newline.
+std::string observed_text(std::string_view statement);
+
 // True when a word is a colour adjective.
 bool is_colour_word(std::string_view w);
 

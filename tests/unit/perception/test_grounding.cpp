@@ -185,6 +185,38 @@ TEST(Grounding, AnOccluderAtTheBoxEdgeIsNotTheObject) {
   EXPECT_LT(n.range, 2.3) << n.position.x << "," << n.position.y;
 }
 
+// A drone sees a bag on the floor 7.6 m ahead over the top of a chair 3.4 m
+// ahead: LiDAR returns of the chair's top edge fall along the bottom rows of
+// the bag's box, returns of the bag itself higher up inside it. The bag is
+// the cluster seen inside the box, not the nearer one along its lower edge;
+// with the bag's returns gone, that nearer one (what the bag would rest on)
+// is used.
+TEST(Grounding, AClusterAlongTheBoxBottomIsNotTheObjectWhenAnotherShowsAboveIt) {
+  const hal::Pose body{0.0, 0.0, 1.5, 0.0};
+  const auto cam = camera(0);
+  const BoundingBox box{205, 141, 216, 153};
+  const double camera_z = body.z + cam.mount_height;
+  // The point seen at pixel (u, v) at `depth` along the camera's axis.
+  auto point_at = [&](double u, double v, double depth) {
+    const double f = focal_length(cam);
+    const double left = depth * (0.5 * cam.width - u) / f, up = depth * (0.5 * cam.height - v) / f;
+    return hal::Point3f{static_cast<float>(depth), static_cast<float>(left),
+                        static_cast<float>(camera_z + up - (body.z + kLidarHeight))};
+  };
+  hal::LidarScan scan;
+  for (double u = 206; u <= 214; u += 1.3) scan.points.push_back(point_at(u, 152.7, 3.4));   // the chair's top
+  hal::LidarScan chair_only = scan;
+  for (double u = 207; u <= 213; u += 1.2) scan.points.push_back(point_at(u, 146.5, 7.6));   // the bag
+  const auto r = ground_box(box, cam, body, scan, kLidarHeight, GridMap(GridSpec{}), GroundingConfig{});
+  ASSERT_TRUE(r.ok);
+  EXPECT_FALSE(r.ray_fallback);
+  EXPECT_NEAR(r.range, 7.6 / std::cos(r.bearing), 0.2) << "the bag, not the chair before it";
+  const auto c = ground_box(box, cam, body, chair_only, kLidarHeight, GridMap(GridSpec{}), GroundingConfig{});
+  ASSERT_TRUE(c.ok);
+  EXPECT_FALSE(c.ray_fallback);
+  EXPECT_NEAR(c.range, 3.4 / std::cos(c.bearing), 0.2) << "only the bottom cluster: it is used";
+}
+
 TEST(Grounding, TooFewPointsFallsBackToTheMapRay) {
   const hal::Pose body{1.0, 2.0, 0.0, 0.35};
   const auto cam = camera(0);

@@ -99,6 +99,12 @@ TEST(BuiltinExploration, PrefersExpansionIntoUnknownAndTaskRooms) {
   EXPECT_EQ(builtin_exploration(r).explore_area_id, 4) << "a room said to lack the targets is avoided";
   r.room_descriptions = {{0, "A bedroom."}, {1, "A garage."}};
   EXPECT_EQ(builtin_exploration(r).explore_area_id, 5) << "an unrelated description changes nothing";
+  r.room_descriptions = {{0, "Still to do: clock. Robot 1: found clock at (3.5, 4.0). Photo 0: bed."},
+                         {1, "Photo 0: sofa."}};
+  EXPECT_EQ(builtin_exploration(r).explore_area_id, 5)
+      << "the task's progress and a teammate's report do not say the clock is in room 0";
+  r.room_descriptions = {{0, "Photo 0: bed, clock. Photo 1: nothing notable."}, {1, "Photo 0: sofa."}};
+  EXPECT_EQ(builtin_exploration(r).explore_area_id, 4) << "a clock in view; the empty photo does not negate it";
   // Expansion: a candidate at the room's edge next to white pixels wins over an inner one.
   Minimap e;
   e.cross(200, 225, mm::kSelf);

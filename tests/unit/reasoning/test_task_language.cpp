@@ -201,3 +201,16 @@ TEST(Instruction, AnIndefinitePronounThatActsIsTheDoerNotATarget) {
   EXPECT_TRUE(target(parse_instruction("Check whether anyone is trapped in the ruins."), "person"));
   EXPECT_TRUE(target(parse_instruction("Search for someone in the garage."), "person"));
 }
+
+TEST(ObservedText, KeepsWhatIsSeenAndDropsProgressAndReports) {
+  EXPECT_EQ(observed_text("Still to do: notebook computer, garage. Robot 1: found laptop at (5.8, 1.3). "
+                          "Photo 0: open door, tv. Photo 1: sofa."),
+            "Photo 0: open door, tv. Photo 1: sofa.");
+  EXPECT_EQ(observed_text("No concrete target in the task. Photo 0: bed."), "Photo 0: bed.");
+  EXPECT_EQ(observed_text("I see a cup at 1.5 m; the laptop is not yet found!\nA chair by the desk"),
+            "I see a cup at 1.5 m; A chair by the desk");
+  EXPECT_EQ(observed_text("The robot faces a wardrobe and no target objects."),
+            "The robot faces a wardrobe and no target objects.")
+      << "\"the robot\" is the speaker, and what it sees of the targets stays";
+  EXPECT_EQ(observed_text(""), "");
+}
