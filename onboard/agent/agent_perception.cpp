@@ -21,7 +21,6 @@ namespace {
 constexpr double kEnteredMarginM = 0.8;  // labelling a room from where the robot stands
 constexpr double kEntryExtraMarginM = 0.6;  // the entry goal lies this much deeper
 constexpr double kEntryToleranceM = 0.4;    // and is reached this closely
-constexpr int kImageEdgePx = 2;             // a box this close to a side is cut off by it
 // A closed door is as tall as a person; what stands in front of it (a table,
 // chairs, a crate) is lower. Above this height the points in a door's box are
 // the leaf's, not an occluder's.
@@ -85,16 +84,16 @@ void Agent::on_grounding(const Pending& p, const Json& reply) {
     emit(AgentEventKind::Fallback, "grounding: " + r.error);
     return;
   }
-  // Cut off by one side of the image: the object lies partly outside the
-  // view, and what the box holds nearest may be the wall end or door frame
-  // that cuts it off (seen: an extinguisher 6 m away grounded on a door
-  // frame at 2.8 m). Grounded from a later, whole view instead. A box across
-  // the whole width is a close-up and is kept.
+  // Part of the object only: cut off by one side of the image (seen: an
+  // extinguisher 6 m away grounded on the door frame at 2.8 m that cut it
+  // off; a drone's view of an extinguisher right below it, grounded on the
+  // wall 1 m away), or a sliver past a door jamb (box 3 x 25 px, grounded on
+  // the jamb 2.9 m from it). Grounded from a later, whole view instead.
   const auto& box = r.value->box;
-  const bool cut_left = box.x_min <= kImageEdgePx, cut_right = box.x_max >= img.width - kImageEdgePx;
-  if (cut_left != cut_right) {
-    trace(cfg_.self.id, now_s(), "ground %s: box [%d %d %d %d] cut off by the image edge, waiting for a whole view",
-          p.object.c_str(), box.x_min, box.y_min, box.x_max, box.y_max);
+  if (const PartialView part = partial_view(box, img.width, img.height); part != PartialView::None) {
+    trace(cfg_.self.id, now_s(), "ground %s: box [%d %d %d %d] %s, waiting for a whole view", p.object.c_str(),
+          box.x_min, box.y_min, box.x_max, box.y_max,
+          part == PartialView::Sliver ? "is a sliver past an occluder" : "cut off by the image edge");
     return;
   }
   const double mount = hal_.lidar ? hal_.lidar->mount_height() : 0.0;

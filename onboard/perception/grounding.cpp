@@ -22,6 +22,9 @@ constexpr double kMinFloorElevation = 0.05;  // rad below the horizon for a floo
 // support when another shows above it: this share of the box, at least this
 // many pixels.
 constexpr double kBottomBandFraction = 0.15, kBottomBandMinPx = 1.5;
+constexpr int kImageEdgePx = 2;   // a box this close to a side is cut off by it
+constexpr int kSliverPx = 3;      // a box at most this wide and
+constexpr int kSliverAspect = 4;  // this many times as tall is a sliver past an occluder
 
 double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -101,6 +104,14 @@ std::optional<hal::Vec2> cast_map_ray(const GridMap& map, hal::Vec2 from, double
     }
   }
   return std::nullopt;
+}
+
+PartialView partial_view(const BoundingBox& box, int image_width, int image_height) {
+  const bool cut_left = box.x_min <= kImageEdgePx, cut_right = box.x_max >= image_width - kImageEdgePx;
+  const bool cut_top = box.y_min <= kImageEdgePx, cut_bottom = box.y_max >= image_height - kImageEdgePx;
+  if (cut_left != cut_right || cut_top != cut_bottom) return PartialView::CutByImageSide;
+  if (box.width() <= kSliverPx && box.height() >= kSliverAspect * box.width()) return PartialView::Sliver;
+  return PartialView::None;
 }
 
 GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera, const hal::Pose& body,

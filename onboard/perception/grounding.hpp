@@ -41,6 +41,15 @@ struct GroundingResult {
 // The position is along the box centre's bearing from the robot, at the
 // median horizontal range of the nearest cluster of >= min_points points.
 constexpr double kFloorZ = 0.05;  // m
+
+// Why a box shows only part of its object, so that grounding it would place
+// the object on what hides the rest (a door frame, a wall end, the floor
+// under a drone): cut off by one side of the image, left or right, top or
+// bottom (a box across the whole width or height is a close-up and is
+// whole), or a sliver a few pixels wide and many tall seen past the edge of
+// something in front. None when the box can be grounded.
+enum class PartialView { None, CutByImageSide, Sliver };
+PartialView partial_view(const BoundingBox& box, int image_width, int image_height);
 GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera, const hal::Pose& body,
                            const hal::LidarScan& scan, double lidar_mount_height, const GridMap& map,
                            const GroundingConfig& cfg);

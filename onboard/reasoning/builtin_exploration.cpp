@@ -65,7 +65,7 @@ int sentence_relevance(const std::string& sentence, const TaskSpec& spec) {
   bool related = false;
   for (const auto& t : spec.targets) {
     if (!t.object_class.empty() && classes.count(t.object_class)) related = true;
-    if (!t.room_type.empty() && types.count(t.room_type)) related = true;
+    if (any_room_type_satisfies(t.room_type, types)) related = true;
     if (t.kind == TargetKind::Object)
       if (const auto h = room_hint(t.object_class); !h.empty() && types.count(h)) related = true;
   }

@@ -35,6 +35,7 @@ std::string target_key(TargetKind k, const std::string& cls, const std::string& 
 
 // Whether a proposal target covers an instruction target.
 bool covers(const TaskTarget& p, const TaskTarget& t) {
+  if (p.kind == t.kind && p.kind == TargetKind::Room) return room_type_satisfies(t.room_type, p.room_type);
   if (p.kind == t.kind) return target_key(p.kind, p.object_class, p.room_type) == target_key(t.kind, t.object_class, t.room_type);
   // A toilet (object) and a restroom (room) stand for each other.
   if (p.kind == TargetKind::Object && t.kind == TargetKind::Room) return !t.object_class.empty() && p.object_class == t.object_class;
@@ -110,7 +111,7 @@ PlaceSelectionReply builtin_place_selection(const PlaceSelectionRequest& r) {
     }
     if (const auto t = classify_objects(classes); t != "Unknown") types.insert(t);
     for (const auto& t : spec.targets) {
-      const bool room_match = !t.room_type.empty() && types.count(t.room_type);
+      const bool room_match = any_room_type_satisfies(t.room_type, types);
       if (room_match && (t.kind == TargetKind::Room || t.kind == TargetKind::Object)) return {1, id};
     }
   }

@@ -148,7 +148,7 @@ bool target_satisfied(const TaskTarget& t, const MissionEvidence& ev) {
     case TargetKind::Room:
       // A place is found when a robot has entered it and labelled it: the
       // object that stands for it (a toilet for a restroom) is not enough.
-      return ev.rooms_found.count(t.room_type) > 0;
+      return any_room_type_satisfies(t.room_type, ev.rooms_found);
     case TargetKind::Object: {
       const bool found = ev.object_found(t.object_class);
       if (!found) return false;

@@ -68,7 +68,7 @@ constexpr RoomSyn kRoomSynonyms[] = {
     {"utility room", "Storage Room", ""}, {"pantry", "Storage Room", ""},  {"warehouse", "Storage Room", ""},
     {"restroom", "Toilet", "toilet"},   {"washroom", "Toilet", "toilet"},  {"lavatory", "Toilet", "toilet"},
     {"wc", "Toilet", "toilet"},         {"loo", "Toilet", "toilet"},       {"water closet", "Toilet", "toilet"},
-    {"toilet room", "Toilet", "toilet"}, {"bathroom", "Bathroom", ""},     {"shower room", "Bathroom", ""},
+    {"toilet room", "Toilet", "toilet"}, {"bathroom", "Bathroom", "toilet"}, {"shower room", "Bathroom", ""},
     {"garage", "Garage", ""},           {"car park", "Garage", ""},        {"carport", "Garage", ""},
     {"parking", "Garage", ""},          {"parking lot", "Garage", ""},     {"parking garage", "Garage", ""},
     {"bedroom", "Bedroom", ""},         {"bed room", "Bedroom", ""},       {"sleeping room", "Bedroom", ""},
@@ -179,6 +179,21 @@ bool acting_subject(const std::vector<std::string>& t, size_t pronoun, size_t ne
   return false;
 }
 
+// "a bathroom the patients can use", "a room that the staff will need": a
+// mention right after another one (articles, "that", "which" between) and
+// followed by a modal or a verb of use is the subject of a clause about
+// that one; "used by visitors" names who, not what to find.
+bool describes_previous(const std::vector<std::string>& t, size_t prev_end, size_t token, size_t next) {
+  static constexpr std::string_view kGap[] = {"the", "a", "an", "that", "which", "whom", "our", "their", "its"};
+  static constexpr std::string_view kAfter[] = {"can", "could", "may", "might", "will", "would", "should", "must",
+                                                "use", "uses", "need", "needs", "share", "shares"};
+  if (token > 0 && t[token - 1] == "by") return true;
+  if (prev_end > token) return false;
+  for (size_t k = prev_end; k < token; ++k)
+    if (std::find(std::begin(kGap), std::end(kGap), t[k]) == std::end(kGap)) return false;
+  return next < t.size() && std::find(std::begin(kAfter), std::end(kAfter), t[next]) != std::end(kAfter);
+}
+
 }  // namespace
 
 std::span<const std::string_view> room_types() { return kRoomTypes; }
@@ -203,6 +218,16 @@ std::vector<std::string> tokenize(std::string_view text) {
   }
   if (!cur.empty()) out.push_back(std::move(cur));
   return out;
+}
+
+bool room_type_satisfies(std::string_view wanted, std::string_view found) {
+  if (wanted.empty() || found.empty()) return false;
+  if (wanted == found) return true;
+  return (wanted == "Bathroom" && found == "Toilet") || (wanted == "Toilet" && found == "Bathroom");
+}
+
+bool any_room_type_satisfies(std::string_view wanted, const std::set<std::string>& found) {
+  return std::any_of(found.begin(), found.end(), [&](const std::string& f) { return room_type_satisfies(wanted, f); });
 }
 
 std::string observed_text(std::string_view statement) {
@@ -408,6 +433,9 @@ TaskSpec parse_instruction(std::string_view text) {
     const Mention& m = mentions[mi];
     if (qualifier[mi]) continue;
     if (m.kind == TargetKind::Object && m.length == 1 && acting_subject(tokens, m.token, m.token + 1)) continue;
+    if (mi > 0 && m.kind == TargetKind::Object &&
+        describes_previous(tokens, mentions[mi - 1].token + mentions[mi - 1].length, m.token, m.token + m.length))
+      continue;
     // "garage door": a room word right before a door word qualifies the door.
     if (m.kind == TargetKind::Room && mi + 1 < mentions.size() && mentions[mi + 1].kind == TargetKind::Door &&
         mentions[mi + 1].token == m.token + m.length)

@@ -7,6 +7,7 @@
 // "victim" -> person; "restroom", "loo" -> toilet; "couch" -> sofa).
 #include <optional>
 #include <span>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -79,6 +80,14 @@ std::string room_hint(std::string_view object_class);
 // that are not in view, and is dropped. Sentences end at '.', '!', '?' or
 // ';' followed by a space or the end (decimals stay whole) or at a newline.
 std::string observed_text(std::string_view statement);
+
+// Whether a place of type `found` is what a target of room type `wanted`
+// asks for: the same type, or a bathroom and a toilet room for each other
+// ("a bathroom the patients can use" is a restroom; a home's bathroom has a
+// toilet).
+bool room_type_satisfies(std::string_view wanted, std::string_view found);
+// Whether any of `found` satisfies `wanted`.
+bool any_room_type_satisfies(std::string_view wanted, const std::set<std::string>& found);
 
 // True when a word is a colour adjective.
 bool is_colour_word(std::string_view w);

@@ -217,6 +217,19 @@ TEST(Grounding, AClusterAlongTheBoxBottomIsNotTheObjectWhenAnotherShowsAboveIt) 
   EXPECT_NEAR(c.range, 3.4 / std::cos(c.bearing), 0.2) << "only the bottom cluster: it is used";
 }
 
+TEST(Grounding, PartialViewsAreNotGrounded) {
+  EXPECT_EQ(partial_view({100, 80, 140, 120}, 320, 240), PartialView::None);
+  EXPECT_EQ(partial_view({0, 80, 40, 120}, 320, 240), PartialView::CutByImageSide);
+  EXPECT_EQ(partial_view({280, 80, 319, 120}, 320, 240), PartialView::CutByImageSide);
+  EXPECT_EQ(partial_view({207, 183, 215, 240}, 320, 240), PartialView::CutByImageSide) << "below the view";
+  EXPECT_EQ(partial_view({100, 0, 140, 20}, 320, 240), PartialView::CutByImageSide) << "above the view";
+  EXPECT_EQ(partial_view({0, 0, 320, 240}, 320, 240), PartialView::None) << "a close-up fills the view";
+  EXPECT_EQ(partial_view({100, 0, 140, 240}, 320, 240), PartialView::None) << "as tall as the view";
+  EXPECT_EQ(partial_view({30, 155, 32, 179}, 320, 240), PartialView::Sliver);
+  EXPECT_EQ(partial_view({30, 170, 33, 174}, 320, 240), PartialView::None) << "small and far, not a sliver";
+  EXPECT_EQ(partial_view({30, 150, 35, 179}, 320, 240), PartialView::None) << "narrow but wider than a sliver";
+}
+
 TEST(Grounding, TooFewPointsFallsBackToTheMapRay) {
   const hal::Pose body{1.0, 2.0, 0.0, 0.35};
   const auto cam = camera(0);

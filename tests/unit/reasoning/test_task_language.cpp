@@ -179,6 +179,14 @@ TEST(Statements, ParseHistoryWordings) {
   EXPECT_FALSE(target_satisfied(*target(spec, "door"), ev));
   ev = read_evidence({{2, "opened door at (8.0, 6.7)"}});
   EXPECT_TRUE(target_satisfied(*target(spec, "door"), ev));
+  // A bathroom and a toilet room stand for each other; other types do not.
+  const auto bath = parse_instruction("Search for a bathroom the patients can use.");
+  ASSERT_TRUE(target(bath, "Bathroom"));
+  EXPECT_TRUE(target_satisfied(*target(bath, "Bathroom"), read_evidence({{1, "found room Toilet at (2.0, 3.0)"}})));
+  EXPECT_FALSE(target_satisfied(*target(bath, "Bathroom"), read_evidence({{1, "found room Kitchen at (2.0, 3.0)"}})));
+  EXPECT_TRUE(room_type_satisfies("Toilet", "Bathroom"));
+  EXPECT_FALSE(room_type_satisfies("Bathroom", "Bedroom"));
+  EXPECT_FALSE(room_type_satisfies("", ""));
 }
 
 TEST(Statements, ExplorationCompletePhrases) {
@@ -200,6 +208,19 @@ TEST(Instruction, AnIndefinitePronounThatActsIsTheDoerNotATarget) {
   EXPECT_TRUE(target(parse_instruction("Find anyone still inside the building."), "person"));
   EXPECT_TRUE(target(parse_instruction("Check whether anyone is trapped in the ruins."), "person"));
   EXPECT_TRUE(target(parse_instruction("Search for someone in the garage."), "person"));
+}
+
+TEST(Instruction, WhoUsesAPlaceDescribesItAndIsNoTarget) {
+  const auto a = parse_instruction("Search for a bathroom the patients can use.");
+  EXPECT_TRUE(target(a, "Bathroom")) << "the bathroom is the target";
+  EXPECT_FALSE(target(a, "person")) << "the patients only say which bathroom";
+  EXPECT_EQ(a.targets.size(), 1u);
+  EXPECT_FALSE(target(parse_instruction("Find the toilet used by patients."), "person"));
+  EXPECT_FALSE(target(parse_instruction("Locate a kitchen that the people will need."), "person"));
+  // Sought: still people to find.
+  EXPECT_TRUE(target(parse_instruction("Find the patients."), "person"));
+  EXPECT_TRUE(target(parse_instruction("Find the patients that need help."), "person"));
+  EXPECT_TRUE(target(parse_instruction("Check the ward and the patients."), "person"));
 }
 
 TEST(ObservedText, KeepsWhatIsSeenAndDropsProgressAndReports) {
