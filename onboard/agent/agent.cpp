@@ -44,7 +44,14 @@ Agent::Agent(AgentConfig cfg, hal::RobotHal hal, Reasoner& reasoner, TeamLink& l
       actuator_health_(hal_.base, hal_.arm),
       history_(static_cast<size_t>(cfg_.max_history)) {
   for (const auto& r : cfg_.team)
-    if (r.id != cfg_.self.id) team_[r.id] = Teammate{};
+    if (r.id != cfg_.self.id) {
+      Teammate mate;
+      LinkLossConfig lc;
+      lc.period_s = cfg_.state_period_s;
+      lc.silence_s = cfg_.teammate_silence_s;
+      mate.state_link = LinkLossEstimator(lc);
+      team_[r.id] = mate;
+    }
 }
 
 Agent::~Agent() = default;
@@ -235,6 +242,7 @@ void Agent::handle(const Envelope& e) {
             }
           }
         } else if constexpr (std::is_same_v<T, RobotStateMsg>) {
+          mate.state_link.arrived(now_s());
           mate.pose = m.pose;
           mate.mode = m.mode;
         } else if constexpr (std::is_same_v<T, MapDeltaMsg>) {
@@ -292,9 +300,11 @@ void Agent::handle(const Envelope& e) {
 
 void Agent::broadcast_periodic() {
   const double t = now_s();
-  // Checked every tick, so a silent teammate is presumed lost right at teammate_silence_s.
+  // Checked every tick, so a silent teammate is presumed lost right at
+  // teammate_silence_s, or later on a link that loses much of its state
+  // (LinkLossEstimator: false alarms stay rare at 50 % loss).
   for (auto& [id, m] : team_)
-    if (m.heard_s >= 0 && t - m.heard_s > cfg_.teammate_silence_s && !m.lost) {
+    if (m.heard_s >= 0 && t - m.heard_s > m.state_link.silence_s() && !m.lost) {
       m.lost = true;  // its goal is ignored while lost, and used again if it is heard again
       history_.add(cfg_.self.id, "lost contact with robot " + std::to_string(id));
       emit(AgentEventKind::TeammateLost, "robot " + std::to_string(id), {m.pose.x, m.pose.y});

@@ -17,6 +17,7 @@
 #include "onboard/agent/agent_config.hpp"
 #include "onboard/agent/agent_events.hpp"
 #include "onboard/agent/decision_cycle_meter.hpp"
+#include "onboard/agent/link_loss_estimator.hpp"
 #include "onboard/agent/motion_controller.hpp"
 #include "onboard/agent/scan_watchdog.hpp"
 #include "onboard/agent/task_history.hpp"
@@ -84,6 +85,7 @@ class Agent {
     std::vector<Candidate> candidates;
     double heard_s = -1;
     bool lost = false;
+    LinkLossEstimator state_link;  // how lossy its state link is: the silence that means lost
   };
   struct Snapshot {
     hal::Pose pose;

@@ -38,6 +38,9 @@ hal::Vec2 unit(hal::Vec2 v) {
 }
 const hal::JointVector kStowed{M_PI, -2.2, 2.0, -1.4, -M_PI / 2, 0};
 constexpr double kHandleOffset = 0.06;  // a handle stands this far off the leaf (m)
+constexpr double kHandleSearchRadius = 1.5;  // m from the door's position: a wide door's either end
+constexpr double kRestandDistance = 0.25;    // a second look moving the handle this far: stand again
+constexpr int kMaxRestands = 2;
 }  // namespace
 
 // The normal of the wall a door sits in, pointing to `toward`: the principal
@@ -209,6 +212,7 @@ void Agent::on_handle_grounding(const Pending& p, const Json& reply) {
   job_->normal = door_normal(mapper_->grid(), job_->door, {p.snap->pose.x, p.snap->pose.y}, &job_->door);
   const hal::Vec2 n = job_->normal;
   HandlePoint h{job_->door.x + kHandleOffset * n.x, job_->door.y + kHandleOffset * n.y, kDefaultHandleHeight};
+  bool on_door = false;  // the box's bearing met the door's plane near the door
   if (r.ok()) {
     const auto& cam = p.snap->cameras[p.camera];
     const double uc = 0.5 * (r.value->box.x_min + r.value->box.x_max) - 0.5;
@@ -218,7 +222,11 @@ void Agent::on_handle_grounding(const Pending& p, const Json& reply) {
     if (std::fabs(denom) > 0.2) {
       const double t = ((job_->door.x - c.x) * n.x + (job_->door.y - c.y) * n.y) / denom;
       const hal::Vec2 on_leaf{c.x + t * dir.x, c.y + t * dir.y};
-      if (t > 0 && dist(on_leaf, job_->door) < 1.0) {
+      // Within a wide door's width: the door's position may be either end of
+      // it (a requester's fix on the hinge side put a handle at the latch
+      // 1.1 m away out of reach of a 1 m limit, and the arm pulled at the hinge).
+      if (t > 0 && dist(on_leaf, job_->door) < kHandleSearchRadius) {
+        on_door = true;
         h.x = on_leaf.x + kHandleOffset * n.x;
         h.y = on_leaf.y + kHandleOffset * n.y;
         const double fx = (cam.width / 2.0) / std::tan(cam.hfov / 2.0);
@@ -229,10 +237,24 @@ void Agent::on_handle_grounding(const Pending& p, const Json& reply) {
     }
   }
   if (job_->handle && job_->refined) {
-    // Second look, straight ahead: keep the stand-off, take the better fix.
-    if (r.ok()) job_->handle = h;
+    // Second look, straight ahead: keep the stand-off, take the better fix
+    // (not the default when this look missed the door).
+    const HandlePoint before = *job_->handle;
+    if (r.ok() && on_door) job_->handle = h;
     trace(cfg_.self.id, now_s(), "handle refined to (%.2f, %.2f, %.2f)", job_->handle->x, job_->handle->y,
           job_->handle->z);
+    // Moved along the door by more than the arm can make up from where the
+    // base stands (the first look took the wrong end of a wide door): stand
+    // in front of it again and take another look from there.
+    if (std::hypot(job_->handle->x - before.x, job_->handle->y - before.y) > kRestandDistance &&
+        job_->restands < kMaxRestands) {
+      ++job_->restands;
+      job_->refined = false;
+      faced_s_ = -1;  // the next look from an image taken standing still there
+      job_->approach = {job_->handle->x + kStandOff * n.x, job_->handle->y + kStandOff * n.y};
+      job_->waypoints.clear();
+      motion_.go_to(mapper_->grid(), pose_, job_->approach, 0.08);
+    }
     return;
   }
   job_->handle = h;

@@ -63,7 +63,9 @@ struct AgentConfig {
   int max_allocation_rounds = 3;
   // A silent teammate is presumed lost. Below 3 s by the link latency and a
   // control tick, so that a robot killed right after its last message is
-  // noticed within 3 s of its death.
+  // noticed within 3 s of its death. On a link seen to lose much of the
+  // state traffic the silence stretches (LinkLossEstimator; at 50 % loss
+  // 5.5 s) so that live teammates are seldom presumed lost.
   double teammate_silence_s = 2.7;
   double lidar_min_period_s = 0.2;     // map insertion rate limit
   int max_history = 64;                // bounded task history

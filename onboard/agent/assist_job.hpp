@@ -30,6 +30,7 @@ struct Agent::AssistJob {
   std::string object;  // Pick: what to pick, as the request named it ("red cup")
   double object_z = 0.8;
   int regrounds = 0;  // Pick: times it was seen out of reach and approached again
+  int restands = 0;   // Door: times the base stood again in front of a handle the second look moved
   bool lidar_fix = false;  // Pick: the position came from LiDAR depth (not a ray through the map)
   uint32_t request_id = 0;
   int requester = -1;

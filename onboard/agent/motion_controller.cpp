@@ -11,6 +11,7 @@ namespace {
 constexpr double kReplanPeriodS = 2.0;
 constexpr double kStuckWindowS = 12.0;  // no progress for this long: failed
 constexpr double kStuckDistance = 0.4;
+constexpr double kEscapeAlignRad = 0.5;  // a base turns until its front or back is this close to the way out
 
 double wrap(double a) {
   while (a > M_PI) a -= 2 * M_PI;
@@ -133,9 +134,20 @@ VelocityCommand MotionController::escape(const GridMap& map, const hal::Pose& po
   const double speed = std::min(0.4, cfg_.local.max_speed);
   v.vx = speed * ex / norm;
   v.vy = speed * ey / norm;
-  // A ground base backs off when the obstacles are in front of it.
-  const double along = std::cos(pose.yaw) * ex + std::sin(pose.yaw) * ey;
-  v.v = along < 0 ? -0.15 : 0.15;
+  // A ground base drives only along its heading: it turns in place (a round
+  // body can) until its front or its back points the way out, then drives
+  // or reverses that way. Driving along a heading across the way out would
+  // run it along the wall it is wedged against (seen: a base stuck for
+  // minutes at a doorway's corner).
+  const double out = std::atan2(ey, ex);
+  const double ahead = wrap(out - pose.yaw), behind = wrap(out + M_PI - pose.yaw);
+  const bool forward = std::fabs(ahead) <= std::fabs(behind);
+  const double err = forward ? ahead : behind;
+  if (std::fabs(err) > kEscapeAlignRad) {
+    v.omega = std::clamp(2.0 * err, -cfg_.local.max_yaw_rate, cfg_.local.max_yaw_rate);
+    return v;
+  }
+  v.v = forward ? 0.15 : -0.15;
   return v;
 }
 

@@ -16,3 +16,9 @@ dvlc_test(NAME test_stall_detector
   DEPS dvlc_onboard_agent
   LABELS unit
   TIMEOUT 30)
+# How lossy a teammate's state link is, and the silence that then means lost.
+dvlc_test(NAME test_link_loss_estimator
+  SOURCES test_link_loss_estimator.cpp
+  DEPS dvlc_onboard_agent
+  LABELS unit
+  TIMEOUT 30)
