@@ -22,6 +22,9 @@ constexpr double kMinFloorElevation = 0.05;  // rad below the horizon for a floo
 // support when another shows above it: this share of the box, at least this
 // many pixels.
 constexpr double kBottomBandFraction = 0.15, kBottomBandMinPx = 1.5;
+constexpr double kRingSpreadRad = 0.045;  // cluster tolerance per metre of range (above 2 degrees between rings)
+constexpr double kFullPointsRange = 5.0;  // m: min_points up to here, fewer (as 1/range^2) beyond
+constexpr int kLeastClusterPoints = 3;    // never a cluster of fewer
 constexpr int kImageEdgePx = 2;   // a box this close to a side is cut off by it
 constexpr int kSliverPx = 3;      // a box at most this wide and
 constexpr int kSliverAspect = 4;  // this many times as tall is a sliver past an occluder
@@ -145,13 +148,28 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   }
   r.points = static_cast<int>(cloud->size());
 
-  if (static_cast<int>(cloud->size()) >= cfg.min_points) {
+  // Neighbouring rings lie farther apart the farther the object: at 7.7 m
+  // the 2 degrees between a 16-ring LiDAR's rings are 0.27 m, and a bag
+  // hit by two rings would fall into two clusters. And an object returns
+  // fewer points the farther it is (as the square of the range): a bag at
+  // 7.5 m gave 4. Tolerance and least cluster size follow the frustum's
+  // median range.
+  std::vector<double> frustum_ranges;
+  frustum_ranges.reserve(cloud->size());
+  for (const auto& q : *cloud) frustum_ranges.push_back(std::hypot(q.x - body.x, q.y - body.y));
+  const double frustum_range = median(frustum_ranges);
+  const double tolerance = std::max(cfg.cluster_tolerance, kRingSpreadRad * frustum_range);
+  const double falloff = frustum_range > kFullPointsRange ? std::pow(kFullPointsRange / frustum_range, 2) : 1.0;
+  const int min_cluster = std::clamp(static_cast<int>(std::lround(cfg.min_points * falloff)),
+                                     std::min(kLeastClusterPoints, cfg.min_points), std::max(1, cfg.min_points));
+
+  if (static_cast<int>(cloud->size()) >= min_cluster) {
     pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
     tree->setInputCloud(cloud);
     std::vector<pcl::PointIndices> clusters;
     pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-    ec.setClusterTolerance(cfg.cluster_tolerance);
-    ec.setMinClusterSize(std::max(1, cfg.min_points));
+    ec.setClusterTolerance(tolerance);
+    ec.setMinClusterSize(min_cluster);
     ec.setMaxClusterSize(std::numeric_limits<int>::max());
     ec.setSearchMethod(tree);
     ec.setInputCloud(cloud);

@@ -39,7 +39,8 @@ struct GroundingResult {
 // LiDAR points are in the sensor frame at body.z + lidar_mount_height,
 // rotated by body.yaw. Floor returns (world z below kFloorZ) are ignored.
 // The position is along the box centre's bearing from the robot, at the
-// median horizontal range of the nearest cluster of >= min_points points.
+// median horizontal range of the nearest cluster of >= min_points points
+// (fewer, as 1/range^2, for a frustum beyond 5 m; never fewer than 3).
 constexpr double kFloorZ = 0.05;  // m
 
 // Why a box shows only part of its object, so that grounding it would place

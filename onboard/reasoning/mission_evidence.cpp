@@ -152,6 +152,9 @@ bool target_satisfied(const TaskTarget& t, const MissionEvidence& ev) {
     case TargetKind::Object: {
       const bool found = ev.object_found(t.object_class);
       if (!found) return false;
+      // An object that stands for a place ("find a toilet": the restroom)
+      // is found with its place: a robot has entered and labelled it.
+      if (!t.room_type.empty() && !any_room_type_satisfies(t.room_type, ev.rooms_found)) return false;
       if (t.read_time && !ev.readings.count(t.object_class)) return false;
       if (!t.operate()) return true;
       return ev.operated.count({t.operation, t.object_class}) > 0 || ev.infeasible.count(t.operation) > 0;

@@ -217,6 +217,64 @@ TEST(Grounding, AClusterAlongTheBoxBottomIsNotTheObjectWhenAnotherShowsAboveIt) 
   EXPECT_NEAR(c.range, 3.4 / std::cos(c.bearing), 0.2) << "only the bottom cluster: it is used";
 }
 
+// A bag 7.7 m away hit by two neighbouring rings, 2 degrees apart: 0.27 m
+// between the rows, more than the 0.25 m cluster tolerance. The tolerance
+// grows with the range, so the eight returns are one cluster and the bag is
+// grounded on them, not by a ray through the map.
+TEST(Grounding, TwoRingsOnAFarObjectAreOneCluster) {
+  const hal::Pose body{0.0, 0.0, 1.5, 0.0};
+  const auto cam = camera(0);
+  const double camera_z = body.z + cam.mount_height, f = focal_length(cam);
+  const double depth = 7.7;
+  hal::LidarScan scan;
+  const double lidar_z = body.z + kLidarHeight;
+  for (double el_deg : {-9.0, -11.0})
+    for (double u = 153; u <= 167; u += 4) {
+      const double left = depth * (0.5 * cam.width - u) / f;
+      const double z = lidar_z + depth * std::tan(el_deg * kPi / 180.0);
+      scan.points.push_back({static_cast<float>(depth), static_cast<float>(left), static_cast<float>(z - lidar_z)});
+    }
+  // The box around them.
+  double v0 = 1e9, v1 = -1e9;
+  for (const auto& p : scan.points) {
+    const auto ip = project_world_point(cam, body, p.x, p.y, p.z + lidar_z);
+    ASSERT_TRUE(ip.has_value());
+    v0 = std::min(v0, ip->v);
+    v1 = std::max(v1, ip->v);
+  }
+  const BoundingBox box{150, static_cast<int>(std::floor(v0)) - 2, 170, static_cast<int>(std::ceil(v1)) + 2};
+  const auto r = ground_box(box, cam, body, scan, kLidarHeight, GridMap(GridSpec{}), GroundingConfig{});
+  ASSERT_TRUE(r.ok);
+  EXPECT_FALSE(r.ray_fallback) << "the LiDAR returns are used";
+  EXPECT_EQ(r.points, 8);
+  EXPECT_NEAR(r.range, depth, 0.1);
+  (void)camera_z;
+}
+
+// Far away an object returns few points: a bag 7.55 m away gave 4 (one
+// ring), the wall 0.85 m behind it 3. Beyond 5 m fewer points make a
+// cluster, and the nearest one is the bag.
+TEST(Grounding, AFarObjectsFewReturnsAreACluster) {
+  const hal::Pose body{0.0, 0.0, 1.5, 0.0};
+  const auto cam = camera(0);
+  const double f = focal_length(cam), lidar_z = body.z + kLidarHeight;
+  hal::LidarScan scan;
+  auto add = [&](double depth, double el_deg, double u) {
+    const double left = depth * (0.5 * cam.width - u) / f;
+    scan.points.push_back({static_cast<float>(depth), static_cast<float>(left),
+                           static_cast<float>(depth * std::tan(el_deg * kPi / 180.0))});
+  };
+  for (double u : {156.0, 159.0, 162.0, 165.0}) add(7.55, -9.0, u);  // the bag
+  for (double u : {151.0, 153.0, 168.0}) add(8.4, -9.0, u);         // the wall behind it
+  const BoundingBox box{150, 140, 170, 160};
+  const auto r = ground_box(box, cam, body, scan, kLidarHeight, GridMap(GridSpec{}), GroundingConfig{});
+  ASSERT_TRUE(r.ok);
+  EXPECT_FALSE(r.ray_fallback);
+  EXPECT_NEAR(r.range, 7.55, 0.1);
+  EXPECT_EQ(r.points, 4);
+  (void)lidar_z;
+}
+
 TEST(Grounding, PartialViewsAreNotGrounded) {
   EXPECT_EQ(partial_view({100, 80, 140, 120}, 320, 240), PartialView::None);
   EXPECT_EQ(partial_view({0, 80, 40, 120}, 320, 240), PartialView::CutByImageSide);

@@ -184,6 +184,14 @@ TEST(Statements, ParseHistoryWordings) {
   ASSERT_TRUE(target(bath, "Bathroom"));
   EXPECT_TRUE(target_satisfied(*target(bath, "Bathroom"), read_evidence({{1, "found room Toilet at (2.0, 3.0)"}})));
   EXPECT_FALSE(target_satisfied(*target(bath, "Bathroom"), read_evidence({{1, "found room Kitchen at (2.0, 3.0)"}})));
+  // "Find a toilet": the toilet stands for its room, found with it.
+  const auto toilet = parse_instruction("Find a toilet.");
+  ASSERT_TRUE(target(toilet, "toilet"));
+  EXPECT_FALSE(target_satisfied(*target(toilet, "toilet"), read_evidence({{0, "found toilet at (3.0, 2.0)"}})));
+  EXPECT_TRUE(target_satisfied(*target(toilet, "toilet"),
+                               read_evidence({{0, "found toilet at (3.0, 2.0)"}, {0, "found room Toilet at (3.2, 2.5)"}})));
+  EXPECT_TRUE(target_satisfied(*target(spec, "clock"), read_evidence({{0, "found clock at (3.1, 4.0)"}})))
+      << "other objects need no room";
   EXPECT_TRUE(room_type_satisfies("Toilet", "Bathroom"));
   EXPECT_FALSE(room_type_satisfies("Bathroom", "Bedroom"));
   EXPECT_FALSE(room_type_satisfies("", ""));
