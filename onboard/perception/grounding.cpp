@@ -150,30 +150,38 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
 
   // Neighbouring rings lie farther apart the farther the object: at 7.7 m
   // the 2 degrees between a 16-ring LiDAR's rings are 0.27 m, and a bag
-  // hit by two rings would fall into two clusters. And an object returns
-  // fewer points the farther it is (as the square of the range): a bag at
-  // 7.5 m gave 4. Tolerance and least cluster size follow the frustum's
-  // median range.
+  // hit by two rings would fall into two clusters: the tolerance follows the
+  // frustum's median range. And an object returns fewer points the farther
+  // it is (as the square of the range; a bag at 7.5 m gave 4): each cluster
+  // needs min_points up to 5 m and fewer beyond, by its own range (so that
+  // four returns of debris at 4 m before a far survivor do not count).
   std::vector<double> frustum_ranges;
   frustum_ranges.reserve(cloud->size());
   for (const auto& q : *cloud) frustum_ranges.push_back(std::hypot(q.x - body.x, q.y - body.y));
-  const double frustum_range = median(frustum_ranges);
-  const double tolerance = std::max(cfg.cluster_tolerance, kRingSpreadRad * frustum_range);
-  const double falloff = frustum_range > kFullPointsRange ? std::pow(kFullPointsRange / frustum_range, 2) : 1.0;
-  const int min_cluster = std::clamp(static_cast<int>(std::lround(cfg.min_points * falloff)),
-                                     std::min(kLeastClusterPoints, cfg.min_points), std::max(1, cfg.min_points));
+  const double tolerance = std::max(cfg.cluster_tolerance, kRingSpreadRad * median(frustum_ranges));
+  const int least = std::max(1, std::min(kLeastClusterPoints, cfg.min_points));
+  auto needed = [&](double range) {
+    const double falloff = range > kFullPointsRange ? std::pow(kFullPointsRange / range, 2) : 1.0;
+    return std::clamp(static_cast<int>(std::lround(cfg.min_points * falloff)), least, std::max(least, cfg.min_points));
+  };
 
-  if (static_cast<int>(cloud->size()) >= min_cluster) {
+  if (static_cast<int>(cloud->size()) >= least) {
     pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
     tree->setInputCloud(cloud);
-    std::vector<pcl::PointIndices> clusters;
+    std::vector<pcl::PointIndices> found, clusters;
     pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
     ec.setClusterTolerance(tolerance);
-    ec.setMinClusterSize(min_cluster);
+    ec.setMinClusterSize(least);
     ec.setMaxClusterSize(std::numeric_limits<int>::max());
     ec.setSearchMethod(tree);
     ec.setInputCloud(cloud);
-    ec.extract(clusters);
+    ec.extract(found);
+    for (auto& cl : found) {
+      std::vector<double> ranges;
+      ranges.reserve(cl.indices.size());
+      for (int i : cl.indices) ranges.push_back(frustum_ranges[static_cast<size_t>(i)]);
+      if (static_cast<int>(cl.indices.size()) >= needed(median(ranges))) clusters.push_back(std::move(cl));
+    }
     // How much of the box's width each cluster spans in the image. The
     // object fills its box; something in front of it that only overlaps an
     // edge (a wall end beside a doorway, a chair leg) spans a sliver. The

@@ -272,6 +272,20 @@ TEST(Grounding, AFarObjectsFewReturnsAreACluster) {
   EXPECT_FALSE(r.ray_fallback);
   EXPECT_NEAR(r.range, 7.55, 0.1);
   EXPECT_EQ(r.points, 4);
+  // Four returns of something 4.2 m away are too few at that range: debris
+  // before a far survivor is no cluster, the survivor's returns are.
+  hal::LidarScan near;
+  scan = near;
+  for (double u : {156.0, 159.0, 162.0, 165.0}) add(4.2, -8.0, u);
+  near = scan;
+  for (double u : {152.0, 155.0, 158.0, 161.0, 164.0}) add(9.0, -8.2, u);
+  const auto d = ground_box(box, cam, body, near, kLidarHeight, GridMap(GridSpec{}), GroundingConfig{});
+  ASSERT_TRUE(d.ok);
+  EXPECT_TRUE(d.ray_fallback) << "four returns at 4.2 m are not a cluster";
+  const auto s2 = ground_box(box, cam, body, scan, kLidarHeight, GridMap(GridSpec{}), GroundingConfig{});
+  ASSERT_TRUE(s2.ok);
+  EXPECT_FALSE(s2.ray_fallback);
+  EXPECT_NEAR(s2.range, 9.0, 0.15) << "the far one's five are";
   (void)lidar_z;
 }
 
