@@ -176,11 +176,15 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
     ec.setSearchMethod(tree);
     ec.setInputCloud(cloud);
     ec.extract(found);
+    std::vector<double> cluster_range;  // median horizontal range of each kept cluster
     for (auto& cl : found) {
       std::vector<double> ranges;
       ranges.reserve(cl.indices.size());
       for (int i : cl.indices) ranges.push_back(frustum_ranges[static_cast<size_t>(i)]);
-      if (static_cast<int>(cl.indices.size()) >= needed(median(ranges))) clusters.push_back(std::move(cl));
+      const double range = median(ranges);
+      if (static_cast<int>(cl.indices.size()) < needed(range)) continue;
+      clusters.push_back(std::move(cl));
+      cluster_range.push_back(range);
     }
     // How much of the box's width each cluster spans in the image. The
     // object fills its box; something in front of it that only overlaps an
@@ -213,16 +217,11 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
       const auto& cl = clusters[k];
       if (coverage[k] < cfg.min_relative_coverage * widest) continue;
       if (any_inside && top_v[k] >= bottom_band) continue;
-      std::vector<double> ranges, heights;
-      ranges.reserve(cl.indices.size());
-      heights.reserve(cl.indices.size());
-      for (int i : cl.indices) {
-        const auto& q = (*cloud)[static_cast<size_t>(i)];
-        ranges.push_back(std::hypot(q.x - body.x, q.y - body.y));
-        heights.push_back(q.z);
-      }
-      const double range = median(ranges);
+      const double range = cluster_range[k];
       if (range < best_range) {
+        std::vector<double> heights;
+        heights.reserve(cl.indices.size());
+        for (int i : cl.indices) heights.push_back((*cloud)[static_cast<size_t>(i)].z);
         best_range = range;
         r.range = range;
         r.z = median(heights);

@@ -80,15 +80,9 @@ int sentence_relevance(const std::string& sentence, const TaskSpec& spec) {
 // not a room with a sofa-less laptop); one related sentence wins.
 int room_relevance(const std::string& desc, const TaskSpec& spec) {
   if (desc.empty() || spec.empty()) return 0;
-  const std::string seen = observed_text(desc);
   int out = 0;
-  size_t start = 0;
-  for (size_t i = 0; i <= seen.size(); ++i) {
-    const bool end = i == seen.size() || ((seen[i] == '.' || seen[i] == '!' || seen[i] == '?' || seen[i] == ';') &&
-                                          (i + 1 == seen.size() || seen[i + 1] == ' '));
-    if (!end) continue;
-    const int r = sentence_relevance(seen.substr(start, i - start), spec);
-    start = i + 1;
+  for (const auto& sentence : observed_sentences(desc)) {
+    const int r = sentence_relevance(sentence, spec);
     if (r > 0) return 1;
     out = std::min(out, r);
   }

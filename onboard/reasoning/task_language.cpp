@@ -230,7 +230,7 @@ bool any_room_type_satisfies(std::string_view wanted, const std::set<std::string
   return std::any_of(found.begin(), found.end(), [&](const std::string& f) { return room_type_satisfies(wanted, f); });
 }
 
-std::string observed_text(std::string_view statement) {
+std::vector<std::string> observed_sentences(std::string_view statement) {
   // Word sequences of sentences about the task rather than the view.
   static const std::vector<std::vector<std::string_view>> kProgress = {
       {"to", "do"},      {"not", "yet"},     {"yet", "to"},        {"remaining"},       {"remain"},
@@ -250,7 +250,7 @@ std::string observed_text(std::string_view statement) {
     }
     return false;
   };
-  std::string out;
+  std::vector<std::string> out;
   size_t start = 0;
   for (size_t i = 0; i <= statement.size(); ++i) {
     const bool end = i == statement.size() || statement[i] == '\n' ||
@@ -263,8 +263,16 @@ std::string observed_text(std::string_view statement) {
     if (tokens.empty() || about_task(tokens)) continue;
     size_t a = 0;
     while (a < sentence.size() && std::isspace(static_cast<unsigned char>(sentence[a]))) ++a;
+    out.emplace_back(sentence.substr(a));
+  }
+  return out;
+}
+
+std::string observed_text(std::string_view statement) {
+  std::string out;
+  for (const auto& s : observed_sentences(statement)) {
     if (!out.empty()) out += ' ';
-    out += sentence.substr(a);
+    out += s;
   }
   return out;
 }

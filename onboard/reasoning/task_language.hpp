@@ -79,6 +79,8 @@ std::string room_hint(std::string_view object_class);
 // teammate's report ("Robot 1: found a cup at (2.0, 3.1).") names objects
 // that are not in view, and is dropped. Sentences end at '.', '!', '?' or
 // ';' followed by a space or the end (decimals stay whole) or at a newline.
+std::vector<std::string> observed_sentences(std::string_view statement);
+// The same sentences joined by spaces.
 std::string observed_text(std::string_view statement);
 
 // Whether a place of type `found` is what a target of room type `wanted`
