@@ -9,6 +9,7 @@
 
 #include "onboard/agent/agent.hpp"
 #include "onboard/agent/assist_job.hpp"
+#include "onboard/agent/doorway_view.hpp"
 #include "onboard/perception/grounding.hpp"
 #include "onboard/planning/arm_planner.hpp"
 #include "onboard/reasoning/reply_validator.hpp"
@@ -275,7 +276,19 @@ void Agent::on_door_check(const Pending& p, const Json& reply) {
   std::set<int> ids;
   for (const auto& r : cfg_.team) ids.insert(r.id);
   auto r = parse_blocked_door(reply, ids, img.width, img.height);
-  if (r.ok() && !r.value->need_operate) {
+  // The image may miss a door that is still closed (the base looks at the
+  // wall beside it): the sweep taken with it has the last word on a door the
+  // rays stop on all along its line.
+  DoorwayView lidar;
+  if (hal_.lidar) {
+    hal::Pose sensor = p.snap->pose;
+    sensor.z += hal_.lidar->mount_height();
+    lidar = view_doorway(p.snap->scan, sensor, job_->door, job_->normal);
+  }
+  trace(cfg_.self.id, now_s(), "door check: image says %s, LiDAR %s (gap %.2f m, %d bins on the line)",
+        !r.ok() ? "nothing valid" : r.value->need_operate ? "closed" : "open", to_string(lidar.state), lidar.gap_m,
+        lidar.blocked_bins);
+  if (r.ok() && !r.value->need_operate && lidar.state != DoorwayState::Closed) {
     job_->stage = AssistJob::Stage::Done;
     return;
   }

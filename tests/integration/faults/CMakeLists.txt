@@ -24,6 +24,13 @@ dvlc_test(NAME test_loss_recovery
   DEPS dvlc_security_world
   LABELS integration
   TIMEOUT 120)
+# A door job from a rough fix (either end of the door, off its plane) opens
+# the door, and a job reported done left the door open in the world.
+dvlc_test(NAME test_door_job
+  SOURCES test_door_job.cpp
+  DEPS dvlc_security_world
+  LABELS integration
+  TIMEOUT 240)
 dvlc_test(NAME test_lidar_dropout
   SOURCES test_lidar_dropout.cpp
   DEPS dvlc_security_world

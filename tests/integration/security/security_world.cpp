@@ -59,7 +59,7 @@ onboard::TeamConfig default_team() {
 SecurityWorld::SecurityWorld(SecurityWorldOptions opt) : scenario_(small_building()), team_(default_team()) {
   before_world_step_ = opt.before_world_step;
   geofence_ = opt.geofence.value_or(onboard::Geofence{-0.5, -0.5, scenario_.size.x + 0.5, scenario_.size.y + 0.5});
-  world_ = std::make_unique<sim::World>(scenario_, sim::WorldOptions{});
+  world_ = std::make_unique<sim::World>(scenario_, opt.world);
   bus_ = std::make_unique<onboard::MemoryTeamBus>(world_->clock(), std::chrono::milliseconds(50), 0.0, 7);
   steps_per_tick_ = std::max(1, static_cast<int>(std::lround(kControlPeriodS / hal::to_seconds(world_->dt()))));
   robots_.reserve(scenario_.robots.size());

@@ -45,6 +45,8 @@ struct SecurityWorldOptions {
   std::function<void(sim::World&, Robot&)> before_agent;
   // Called before every world step (CAN cycles of a manipulator on CAN).
   std::function<void()> before_world_step;
+  // The world's physics (door parameters: a sticky latch).
+  sim::WorldOptions world;
 };
 
 class SecurityWorld {

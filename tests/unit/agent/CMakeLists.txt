@@ -22,3 +22,9 @@ dvlc_test(NAME test_link_loss_estimator
   DEPS dvlc_onboard_agent
   LABELS unit
   TIMEOUT 30)
+# What one LiDAR sweep says about a doorway: closed, open or unknown (the door job's check).
+dvlc_test(NAME test_doorway_view
+  SOURCES test_doorway_view.cpp
+  DEPS dvlc_onboard_agent
+  LABELS unit
+  TIMEOUT 30)
