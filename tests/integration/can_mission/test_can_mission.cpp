@@ -47,10 +47,19 @@ mission:
   budget_s: 400
 )";
 
+const std::filesystem::path kDir =
+    std::filesystem::temp_directory_path() / ("dvlc_can_mission_" + std::to_string(::getpid()));
+// The scenario's folder goes with the process (destroyed before kDir).
+struct RemoveAtExit {
+  ~RemoveAtExit() {
+    std::error_code ec;
+    std::filesystem::remove_all(kDir, ec);
+  }
+} remove_at_exit;
+
 std::string write_scenario() {
-  const auto dir = std::filesystem::temp_directory_path() / ("dvlc_can_mission_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto path = dir / "can_door.yaml";
+  std::filesystem::create_directories(kDir);
+  const auto path = kDir / "can_door.yaml";
   std::ofstream(path) << kScenario;
   return path.string();
 }

@@ -21,6 +21,13 @@ namespace {
 const std::string kTeam = fs::absolute("config/team.yaml").string();
 const std::string kPrompts = fs::absolute("prompts").string();
 const fs::path kDir = fs::temp_directory_path() / ("dvlc_robot_cfg_" + std::to_string(::getpid()));
+// The tests' folder goes with the process (destroyed before kDir, defined above).
+struct RemoveAtExit {
+  ~RemoveAtExit() {
+    std::error_code ec;
+    fs::remove_all(kDir, ec);
+  }
+} remove_at_exit;
 
 std::string sim_drone(const std::string& extra = "", int id = 0) {
   return "id: " + std::to_string(id) + "\nhal: sim\nteam: {file: " + kTeam + ", dds_domain: 0}\nsim: {dds_domain: 1}\n" +

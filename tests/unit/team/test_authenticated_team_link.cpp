@@ -74,7 +74,9 @@ TEST(AuthenticatedTeamLink, EveryKindArrivesUnchangedWithIncreasingSequence) {
   for (size_t i = 0; i < got.size(); ++i) {
     EXPECT_EQ(got[i].sender, 0);
     EXPECT_EQ(encode_message(got[i].body), encode_message(msgs[i])) << message_kind(msgs[i]);
-    if (i > 0) EXPECT_GT(got[i].seq, got[i - 1].seq);
+    if (i > 0) {
+      EXPECT_GT(got[i].seq, got[i - 1].seq);
+    }
     // The sealed size: the message, the envelope, a few CBOR bytes around it.
     EXPECT_GT(got[i].wire_bytes, encoded_size(msgs[i]) + kAuthOverhead) << message_kind(msgs[i]);
     EXPECT_LT(got[i].wire_bytes, encoded_size(msgs[i]) + kAuthOverhead + 24) << message_kind(msgs[i]);

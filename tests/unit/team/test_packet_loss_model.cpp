@@ -137,7 +137,9 @@ TEST(PacketLossModel, MessageDropLosesEveryTopicAlikeAndRetransmitsNothing) {
     for (TeamTopic topic : {TeamTopic::Mission, TeamTopic::Assistance, TeamTopic::State}) {
       const auto o = m.offer(0, 1, topic, kSmall, i * 1s, 0ms);
       got[topic] += o.delivered;
-      if (o.delivered) EXPECT_EQ(o.due, i * 1s);
+      if (o.delivered) {
+        EXPECT_EQ(o.due, i * 1s);
+      }
     }
   for (const auto& [topic, n] : got) EXPECT_NEAR(n / double(kN), 0.7, 0.025) << topic_name(topic);
   EXPECT_EQ(m.stats().drops, 3u * kN - got[TeamTopic::Mission] - got[TeamTopic::Assistance] - got[TeamTopic::State]);
