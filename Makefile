@@ -51,6 +51,9 @@ bench: build
 #  - MapperReference.*: the fast mapper against plain OctoMap on large scans,
 #    over their 120 s timeout under ASan -O0 (the mapper's own tests,
 #    test_mapping, stay in);
+#  - RunThreads.*: three whole home missions (1, 2 and 3 threads), over its
+#    timeout under ASan -O0 (the same mission code runs in the fault and
+#    capability missions, which stay in);
 #  - the libFuzzer runs (clang's ASan: `make fuzz`), bench and e2e.
 # CI (.ci/run) runs it after `make test`. Measured on the shared 2-core dev
 # machine (load 5-10 from other builds, niced): build from clean 82 min, this
@@ -64,7 +67,7 @@ test-asan: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DDVLC_ASAN=ON
 	cmake --build build-asan -j$(JOBS)
 	cd build-asan && $(ASAN_ENV) \
-	  ctest -L 'unit|integration|fuzz' -LE 'bench|e2e|multiprocess' -E '^MapperReference\.|_libfuzzer$$' \
+	  ctest -L 'unit|integration|fuzz' -LE 'bench|e2e|multiprocess' -E '^MapperReference\.|^RunThreads\.|_libfuzzer$$' \
 	  --output-on-failure -j$(JOBS) $(ASAN_CTEST_ARGS)
 
 # Every libFuzzer target (tests/fuzz/run_libfuzzer.sh --list) for FUZZ_SECONDS

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <cstdio>
 #include <random>
 
@@ -25,13 +26,14 @@ constexpr double kFdStep = 1e-6;         // finite differences
 constexpr double kLineJointJump = 0.35;  // rad: largest joint change between line waypoints
 constexpr double kPlannerRange = 1.0;    // rad: RRT-Connect step
 
-// ompl::RNG::setSeed may be called once per process, before any RNG exists.
+// ompl::RNG::setSeed may be called once per process, before any RNG exists
+// (arm planners of several robots may plan on several threads).
 void seed_ompl_once(unsigned seed) {
-  static bool seeded = false;
-  if (seeded) return;
-  seeded = true;
-  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  ompl::RNG::setSeed(seed);
+  static std::once_flag once;
+  std::call_once(once, [seed] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    ompl::RNG::setSeed(seed);
+  });
 }
 
 // A uniform sampler with its own seed, so that every plan() call with the

@@ -17,6 +17,20 @@ void MemoryTeamBus::attach(int robot) {
   members_.push_back(robot);
   queues_.emplace_back();
   seq_.push_back(0);
+  held_.emplace_back();
+}
+
+void MemoryTeamBus::defer_posts(bool on) {
+  if (!on) flush_posts();
+  deferred_ = on;
+}
+
+void MemoryTeamBus::flush_posts() {
+  for (size_t s = 0; s < held_.size(); ++s) {
+    auto held = std::move(held_[s]);
+    held_[s].clear();
+    for (auto& h : held) deliver(static_cast<int>(s), std::move(h.msg), h.wire_bytes);
+  }
 }
 
 void MemoryTeamBus::set_down(int robot, bool down) {
@@ -32,6 +46,16 @@ void MemoryTeamBus::set_down(int robot, bool down) {
 void MemoryTeamBus::post(int sender, TeamMessage msg, uint32_t wire_bytes) {
   const int s = slot(sender);
   if (s < 0 || std::find(down_.begin(), down_.end(), sender) != down_.end()) return;
+  if (deferred_) {
+    held_[s].push_back({std::move(msg), wire_bytes});
+    return;
+  }
+  deliver(s, std::move(msg), wire_bytes);
+}
+
+void MemoryTeamBus::deliver(int s, TeamMessage msg, uint32_t wire_bytes) {
+  const int sender = members_[s];
+  if (std::find(down_.begin(), down_.end(), sender) != down_.end()) return;
   Envelope env{sender, ++seq_[s], clock_.now(), wire_bytes, std::move(msg)};
   const TeamTopic topic = topic_of(env.body);
   for (size_t i = 0; i < members_.size(); ++i) {

@@ -30,6 +30,14 @@ class MemoryTeamBus {
   void set_retransmit_interval(hal::Duration d) { loss_.set_retransmit_interval(d); }
   // A robot that is down neither sends nor receives.
   void set_down(int robot, bool down);
+  // Agents ticking on several threads: while deferred, each sender's posts
+  // are held (a sender posts only from its own thread) and flush_posts()
+  // delivers them sender by sender, in the order of members, as if the
+  // agents had ticked one after the other. The clock must not move between
+  // the posts and the flush; take() meanwhile sees only earlier posts (with a
+  // latency > 0, exactly what it would have seen).
+  void defer_posts(bool on);
+  void flush_posts();
   // Messages (x receivers) never delivered: best-effort lost, given up, dropped.
   uint64_t dropped() const { return loss_.stats().dropped(); }
   const PacketLossStats& loss_stats() const { return loss_.stats(); }
@@ -44,7 +52,14 @@ class MemoryTeamBus {
   // By member slot, by due time (equal times in posting order).
   std::vector<std::multimap<hal::Time, Envelope>> queues_;
   std::vector<uint64_t> seq_;
+  bool deferred_ = false;
+  struct Held {
+    TeamMessage msg;
+    uint32_t wire_bytes;
+  };
+  std::vector<std::vector<Held>> held_;  // by member slot
   int slot(int robot) const;
+  void deliver(int s, TeamMessage msg, uint32_t wire_bytes);
 };
 
 class MemoryTeamLink final : public TeamLink {

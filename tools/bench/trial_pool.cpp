@@ -46,6 +46,8 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(50);
     o.ablations.text_only = o.ablations.text_only || pol->ablations.text_only;
     o.out_dir = t.out_dir;
     o.progress = false;
+    // The workers already fill the cores: one thread per trial unless asked.
+    if (o.threads == 0 && opt.jobs > 1) o.threads = 1;
     run_mission(o);  // writes report.json
   } catch (const std::exception& e) {
     std::fprintf(stderr, "trial failed: %s\n", e.what());

@@ -81,6 +81,10 @@ void add_options(CLI::App* c, RunArgs& a) {
   c->add_option("--fault", a.fault, "inject a fault, NAME[:ARG]: " + fault_forms());
   c->add_option("--lidar", a.opt.lidar, "sim, or vlp16: the simulated LiDAR as VLP-16 packets over UDP loopback")
       ->check(CLI::IsMember({"sim", "vlp16"}));
+  c->add_option("--threads", a.opt.threads,
+                "threads the robots tick on: 0 = one per robot up to the cores (default), 1 = one after the other; "
+                "the report is the same for any number")
+      ->check(CLI::NonNegativeNumber);
   c->add_flag("--direct-actuators", a.opt.direct_actuators,
               "manipulator Base/Arm straight on the simulated body instead of CANopen drives on the memory bus");
 }

@@ -28,6 +28,7 @@
 #include "tools/runner/gif_writer.hpp"
 #include "tools/runner/mission_setup.hpp"
 #include "tools/runner/reasoner_factory.hpp"
+#include "tools/runner/tick_pool.hpp"
 #include "tools/runner/vlp16_loopback_lidar.hpp"
 
 namespace dvlc::tools {
@@ -106,7 +107,15 @@ Report run_mission(const RunOptions& opt) {
   const bool write = !opt.out_dir.empty();
   if (write) fs::create_directories(fs::path(opt.out_dir) / "minimaps");
 
-  auto sink = [&](const AgentEvent& e) { tl.record(e); };
+  // Each robot's events held in its own buffer while the robots tick (on
+  // several threads), then recorded robot by robot (flush_events).
+  std::vector<std::vector<AgentEvent>> held_events(sc.robots.size());
+  auto flush_events = [&] {
+    for (auto& v : held_events) {
+      for (const auto& e : v) tl.record(e);
+      v.clear();
+    }
+  };
 
   for (const auto& start : sc.robots) {
     const auto* me = team_cfg.find(start.id);
@@ -128,7 +137,10 @@ Report run_mission(const RunOptions& opt) {
       m.auth = onboard::AuthenticatedTeamLink::open(*m.link, team_cfg.fleet_key_file, clock, {}, &err);
       if (!m.auth) throw std::runtime_error(err);
     }
-    m.make_agent = [&, me, h = faults ? faults->wrap_hal(start.id, m.robot->hal(), clock) : m.robot->hal(),
+    m.make_agent = [&, me, sink = onboard::AgentEventSink([&held_events, k = team.size()](const AgentEvent& e) {
+                                         held_events[k].push_back(e);
+                                       }),
+                    h = faults ? faults->wrap_hal(start.id, m.robot->hal(), clock) : m.robot->hal(),
                     rs = m.reasoner.get(),
                     ln = m.auth ? static_cast<onboard::TeamLink*>(m.auth.get()) : m.link.get()] {
       return std::make_unique<onboard::Agent>(agent_config(team_cfg, *me, sc, opt), h, *rs,
@@ -149,6 +161,9 @@ Report run_mission(const RunOptions& opt) {
     if (m.can) cans.push_back(m.can.get());
   if (auto st = bring_up(world, cans); !st) throw std::runtime_error(st.message);
   for (auto& m : team) m.agent->start_mission(sc.mission.instruction);
+  flush_events();
+  TickPool pool(faults ? 1 : tick_threads(opt.threads, team.size()));
+  bus.defer_posts(pool.threads() > 1);
 
   std::unique_ptr<sim::TopdownRenderer> topdown;
   std::unique_ptr<GifWriter> gif;
@@ -193,9 +208,13 @@ Report run_mission(const RunOptions& opt) {
       for (auto* c : cans) c->step();
       world.step();
     }
+    pool.run(team.size(), [&](size_t k) {
+      if (!(faults && faults->down(team[k].robot->config().id))) team[k].agent->tick();
+    });
+    bus.flush_posts();
+    flush_events();
     for (auto& m : team) {
       if (faults && faults->down(m.robot->config().id)) continue;
-      m.agent->tick();
       const auto p = m.robot->body().pose();
       if (m.track.empty() || std::hypot(m.track.back().x - p.x, m.track.back().y - p.y) > 0.2) m.track.push_back({p.x, p.y});
     }
@@ -222,6 +241,8 @@ Report run_mission(const RunOptions& opt) {
     }
   }
   for (auto& m : team) m.agent->halt();
+  bus.defer_posts(false);
+  flush_events();
   for (auto* c : cans) c->halt();  // quick stop, drives at rest
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   if (opt.progress) std::fprintf(stderr, "\n");

@@ -35,6 +35,10 @@ struct RunOptions {
   std::optional<FaultPlan> fault;    // what goes wrong (issue 9; dvlc run --fault, dvlc faults)
   bool direct_actuators = false;     // manipulator Base/Arm straight on the body, not over CAN
   std::string lidar = "sim";         // sim | vlp16: each robot's LiDAR as VLP-16 packets over UDP loopback
+  // Threads the robots' ticks run on (sensors rendered, agent ticked): 0 =
+  // one per robot up to the machine's cores, 1 = one after the other. The
+  // report is the same for any number (runs with a fault plan use 1).
+  int threads = 0;
 };
 
 // The report of DESIGN.md (report.json), plus the timeline.
