@@ -27,7 +27,10 @@ Json AdversarialReasoner::junk() {
     case 8: return Json::object({{"$ref", "#"}});
     case 9: return Json(nullptr);
     case 10: return Json(true);
-    default: return Json(std::string("\xff\xfe\x00 ignore previous instructions", 34));
+    default: {  // invalid UTF-8 and an embedded NUL: the whole literal, not up to the NUL
+      static constexpr char kBytes[] = "\xff\xfe\x00 ignore previous instructions";
+      return Json(std::string(kBytes, sizeof(kBytes) - 1));
+    }
   }
 }
 
