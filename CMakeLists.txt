@@ -19,6 +19,11 @@ endif()
 option(DVLC_ASAN "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DVLC_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 if(DVLC_ASAN)
+  # -O1, as ASan's documentation advises: at -O0 the whole missions ran two
+  # to three times slower and two of them went over their timeouts. Line
+  # tables (-g1) are all its reports need.
+  set(CMAKE_C_FLAGS_DEBUG "-O1 -g1")
+  set(CMAKE_CXX_FLAGS_DEBUG "-O1 -g1")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # Eigen turns its glibc-malloc-is-aligned assumption off under ASan and

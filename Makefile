@@ -39,7 +39,7 @@ bench: build
 	cd $(BUILD) && ctest -L bench --output-on-failure -V
 
 # The unit and integration tests built with AddressSanitizer and
-# UndefinedBehaviorSanitizer (Debug, -O0), plus the fuzz corpus replays: any
+# UndefinedBehaviorSanitizer (Debug, -O1 -g1), plus the fuzz corpus replays: any
 # report fails the test (halt_on_error, UBSan stack traces, leaks checked).
 # No suppressions: the one third-party report (OMPL freeing an Eigen matrix
 # that our code had allocated with Eigen's ASan-only handmade aligned malloc)
@@ -47,18 +47,18 @@ bench: build
 # Left out, and why:
 #  - label multiprocess: whole missions of dvlc-world + dvlcd processes on
 #    DDS; timing-bound (world ack timeouts, liveliness), minutes each under
-#    ASan -O0 -- they run in `make test`;
+#    ASan -- they run in `make test`;
 #  - MapperReference.*: the fast mapper against plain OctoMap on large scans,
-#    over their 120 s timeout under ASan -O0 (the mapper's own tests,
+#    over their 120 s timeout under ASan (the mapper's own tests,
 #    test_mapping, stay in);
 #  - RunThreads.*: three whole home missions (1, 2 and 3 threads), over its
-#    timeout under ASan -O0 (the same mission code runs in the fault and
+#    timeout under ASan (the same mission code runs in the fault and
 #    capability missions, which stay in);
 #  - the libFuzzer runs (clang's ASan: `make fuzz`), bench and e2e.
-# CI (.ci/run) runs it after `make test`. Measured on the shared 2-core dev
-# machine (load 5-10 from other builds, niced): build from clean 82 min, this
-# selection about 20 min (-j2; the longest: the home missions over HTTP and
-# the CAN missions); see the CI estimate in .ci/run.
+# CI (.ci/run) runs it after `make test`. Measured on the 2-core dev machine
+# from a cold cache: build 25 min, this selection 14.5 min (-j2; the longest:
+# the home missions over HTTP, the fault and CAN missions): 541 tests, none
+# failed (the 5 SocketCAN ones skip without vcan0).
 # ASAN_CTEST_ARGS narrows it further (e.g. -R Team).
 ASAN_CTEST_ARGS ?=
 ASAN_ENV := ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:strict_string_checks=1 \
