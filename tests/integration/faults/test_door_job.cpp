@@ -6,8 +6,6 @@
 // its garage that way). Real agents in the small building on the memory bus.
 #include <gtest/gtest.h>
 
-#include <fmt/format.h>
-
 #include "onboard/reasoning/builtin_reasoner.hpp"
 #include "onboard/reasoning/latency_reasoner.hpp"
 #include "tests/integration/security/security_world.hpp"
