@@ -282,11 +282,16 @@ void Agent::handle(const Envelope& e) {
               e.sender < cfg_.self.id)
             finish_job(false);
         } else if constexpr (std::is_same_v<T, AssistDoneMsg>) {
+          // The opening the helper measured is cleared whether or not this
+          // robot knew the door; else a disc at the door as it saw it.
+          bool cleared = m.success && m.has_doorway;
+          if (cleared) clear_doorway(std::make_pair(m.doorway_a, m.doorway_b), m.doorway_a);
           for (auto& d : doors_)
             if (d.request_id == m.request_id && d.requester == m.requester) {
               d.state = m.success ? DoorState::Opened : DoorState::Seen;
               d.helper = -1;
-              if (m.success) mapper_->clear_disc(d.position, 0.5);
+              if (m.success && !cleared) clear_doorway(std::nullopt, d.position);
+              cleared = cleared || m.success;
             }
         } else if constexpr (std::is_same_v<T, TerminationMsg>) {
           history_.add(e.sender, "mission over: " + m.reason);

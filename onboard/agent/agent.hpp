@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -174,6 +175,9 @@ class Agent {
   void accept_door_request(DoorRecord& door, uint32_t request_id, int requester, const std::string& capability,
                            hal::Vec2 at);
   void finish_job(bool success);
+  // A door was opened: its opening is cleared in the map (the leaf's cells
+  // at every level), the LiDAR's gap when there is one, else a disc at `door`.
+  void clear_doorway(const std::optional<std::pair<hal::Vec2, hal::Vec2>>& doorway, hal::Vec2 door);
   void on_handle_grounding(const Pending& p, const Json& reply);
   void on_door_check(const Pending& p, const Json& reply);
   void requests_tick();

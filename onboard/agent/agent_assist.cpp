@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "onboard/agent/agent.hpp"
@@ -21,6 +23,8 @@ constexpr double kStandOff = 0.5;        // base centre to door plane when reach
 constexpr double kPull = 0.3;            // end-effector pull away from the door (m)
 constexpr double kJointTolerance = 0.03; // rad
 constexpr double kStageTimeoutS = 25.0;
+constexpr double kDoorwayClearHalfWidthM = 0.2;  // either side of a door's line: the leaf in a 0.15 m wall
+constexpr double kDoorClearRadiusM = 0.5;        // no LiDAR gap: around the door's position
 constexpr double kRequestRetryS = 25.0;
 // A requester asks again every kRequestRetryS while nobody has taken the job
 // (the helper is busy elsewhere: not counted), and up to kMaxRequestAttempts
@@ -172,6 +176,13 @@ void Agent::start_job(const DoorRecord& door, uint32_t request_id, int requester
   link_.publish(GoalMsg{true, door.approach});
 }
 
+void Agent::clear_doorway(const std::optional<std::pair<hal::Vec2, hal::Vec2>>& doorway, hal::Vec2 door) {
+  if (doorway)
+    mapper_->clear_strip(doorway->first, doorway->second, kDoorwayClearHalfWidthM);
+  else
+    mapper_->clear_disc(door, kDoorClearRadiusM);
+}
+
 void Agent::finish_job(bool success) {
   if (!job_) return;
   if (job_->kind == AssistJob::Kind::Pick) return finish_pick(success);
@@ -190,12 +201,18 @@ void Agent::finish_job(bool success) {
     history_.add(cfg_.self.id, buf);
     link_.publish(DiscoveryMsg{buf, "", false, job_->door});
     emit(AgentEventKind::DoorOpened, "door", job_->door);
-    mapper_->clear_disc(job_->door, 0.5);
+    clear_doorway(job_->doorway, job_->door);
   } else {
     emit(AgentEventKind::Fallback, "execution_timeout: door at assist job");
   }
-  if (job_->requester != cfg_.self.id || success)
-    link_.publish(AssistDoneMsg{job_->request_id, job_->requester, success});
+  if (job_->requester != cfg_.self.id || success) {
+    AssistDoneMsg done{job_->request_id, job_->requester, success};
+    if (success && job_->doorway) {
+      done.has_doorway = true;
+      std::tie(done.doorway_a, done.doorway_b) = *job_->doorway;
+    }
+    link_.publish(done);
+  }
   if (!success) blacklist_.emplace_back(job_->approach, now_s() + 60.0);
   job_.reset();
   link_.publish(GoalMsg{false, {}});
@@ -289,6 +306,7 @@ void Agent::on_door_check(const Pending& p, const Json& reply) {
         !r.ok() ? "nothing valid" : r.value->need_operate ? "closed" : "open", to_string(lidar.state), lidar.gap_m,
         lidar.blocked_bins);
   if (r.ok() && !r.value->need_operate && lidar.state != DoorwayState::Closed) {
+    if (lidar.state == DoorwayState::Open) job_->doorway = std::make_pair(lidar.gap_a, lidar.gap_b);
     job_->stage = AssistJob::Stage::Done;
     return;
   }

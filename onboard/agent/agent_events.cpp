@@ -1,9 +1,12 @@
 #include "onboard/agent/agent_events.hpp"
 
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+
+#include "onboard/mapping/grid_map.hpp"
 
 namespace dvlc::onboard {
 
@@ -40,6 +43,20 @@ void trace(int robot, double t_s, const char* fmt, ...) {
   std::vfprintf(stderr, fmt, ap);
   va_end(ap);
   std::fputc('\n', stderr);
+}
+
+void trace_map_window(int robot, const GridMap& map, hal::Vec2 centre, double half_m) {
+  if (!trace_enabled(robot)) return;
+  const CellIndex c = map.to_cell(centre.x, centre.y);
+  const int r = static_cast<int>(std::lround(half_m / map.resolution()));
+  for (int y = c.y + r; y >= c.y - r; --y) {
+    std::string row;
+    for (int x = c.x - r; x <= c.x + r; ++x) {
+      const Cell v = map.at({x, y});
+      row += x == c.x && y == c.y ? '@' : v == Cell::Occupied ? '#' : v == Cell::Free ? '.' : ' ';
+    }
+    std::fprintf(stderr, "        |%s|\n", row.c_str());
+  }
 }
 
 }  // namespace dvlc::onboard

@@ -41,5 +41,9 @@ const char* to_string(AgentEventKind k);
 // Developer trace on stderr when DVLC_TRACE is set (robot id filter: DVLC_TRACE=1 for robot 1, 'all').
 bool trace_enabled(int robot);
 void trace(int robot, double t_s, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
+// The map around `centre` (half_m each way) as text on the trace: '#'
+// occupied, '.' free, ' ' unknown, '@' the centre cell; north up.
+class GridMap;
+void trace_map_window(int robot, const GridMap& map, hal::Vec2 centre, double half_m);
 
 }  // namespace dvlc::onboard

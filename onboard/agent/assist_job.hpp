@@ -37,6 +37,8 @@ struct Agent::AssistJob {
   hal::Vec2 door;
   hal::Vec2 approach;
   hal::Vec2 normal;  // of the door's wall, towards our side
+  // Door: the opening the check's LiDAR sweep saw (ends on the door's line).
+  std::optional<std::pair<hal::Vec2, hal::Vec2>> doorway;
   Stage stage = Stage::Navigate;
   double started_s = 0;
   double stage_started_s = 0;

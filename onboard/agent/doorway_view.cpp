@@ -55,7 +55,7 @@ DoorwayView view_doorway(const hal::LidarScan& scan, const hal::Pose& sensor, ha
   }
   // The widest run of bins with rays through and none stopped, up to two bins
   // no ray reached (between rings) bridged inside a run.
-  int best = 0, run = 0, pending = 0;
+  int best = 0, best_end = -1, run = 0, pending = 0;
   for (int k = 0; k < bins; ++k) {
     out.blocked_bins += blocked[k] > 0;
     out.through_bins += through[k] > 0 && blocked[k] == 0;
@@ -64,12 +64,18 @@ DoorwayView view_doorway(const hal::LidarScan& scan, const hal::Pose& sensor, ha
     } else if (through[k] > 0) {
       run += pending + 1;
       pending = 0;
-      best = std::max(best, run);
+      if (run > best) {
+        best = run;
+        best_end = k;
+      }
     } else if (run > 0 && ++pending > kMaxBridgedBins) {
       run = pending = 0;
     }
   }
   out.gap_m = best * cfg.bin;
+  const double t1 = -cfg.half_span + (best_end + 1) * cfg.bin, ta = t1 - out.gap_m;
+  out.gap_a = best > 0 ? hal::Vec2{door.x + ta * u.x, door.y + ta * u.y} : door;
+  out.gap_b = best > 0 ? hal::Vec2{door.x + t1 * u.x, door.y + t1 * u.y} : door;
   if (out.gap_m >= cfg.min_gap)
     out.state = DoorwayState::Open;
   else if (out.blocked_bins >= cfg.min_blocked_bins)

@@ -30,6 +30,7 @@ struct DoorwayViewConfig {
 struct DoorwayView {
   DoorwayState state = DoorwayState::Unknown;
   double gap_m = 0;        // the widest run of bins rays crossed and nothing stopped on
+  hal::Vec2 gap_a, gap_b;  // that run's ends on the door's line (world; equal when there is none)
   int blocked_bins = 0;    // bins with returns on the line
   int through_bins = 0;    // bins crossed by rays that returned beyond the line
 };

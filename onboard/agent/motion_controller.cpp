@@ -73,6 +73,7 @@ bool MotionController::go_to(const GridMap& map, const hal::Pose& pose, hal::Vec
   stuck_since_ = -1;
   if (!replan(map, pose)) {
     trace(cfg_.self.id, last_t_, "go_to (%.1f, %.1f): no route from (%.1f, %.1f)", goal.x, goal.y, pose.x, pose.y);
+    trace_map_window(cfg_.self.id, map, {pose.x, pose.y}, 2.0);
     stop();
     status_ = MotionStatus::Failed;
     return false;

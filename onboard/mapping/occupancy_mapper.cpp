@@ -378,15 +378,19 @@ Cell OccupancyMapper::own_at(CellIndex c) const {
   return impl_->grid.in_bounds(c) ? impl_->own[impl_->grid.index(c)] : Cell::Unknown;
 }
 
-void OccupancyMapper::clear_disc(hal::Vec2 centre, double radius) {
+// The cells whose centre lies within `half_width` of the segment a-b become free
+// (a point when a == b).
+void OccupancyMapper::clear_strip(hal::Vec2 a, hal::Vec2 b, double half_width) {
   Impl& m = *impl_;
   const GridMap& g = m.grid;
-  const CellIndex c0 = g.to_cell(centre.x - radius, centre.y - radius);
-  const CellIndex c1 = g.to_cell(centre.x + radius, centre.y + radius);
+  const CellIndex c0 = g.to_cell(std::min(a.x, b.x) - half_width, std::min(a.y, b.y) - half_width);
+  const CellIndex c1 = g.to_cell(std::max(a.x, b.x) + half_width, std::max(a.y, b.y) + half_width);
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
   for (int y = std::max(0, c0.y); y <= std::min(g.height() - 1, c1.y); ++y) {
     for (int x = std::max(0, c0.x); x <= std::min(g.width() - 1, c1.x); ++x) {
       const hal::Vec2 w = g.to_world({x, y});
-      if (std::hypot(w.x - centre.x, w.y - centre.y) > radius) continue;
+      const double f = len2 > 0 ? std::clamp(((w.x - a.x) * dx + (w.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+      if (std::hypot(w.x - (a.x + f * dx), w.y - (a.y + f * dy)) > half_width) continue;
       const size_t i = g.index({x, y});
       // One free observation, not a clamped one: a leaf that stood there
       // for many sweeps is gone at once, and anything that is really there
@@ -402,6 +406,8 @@ void OccupancyMapper::clear_disc(hal::Vec2 centre, double radius) {
     }
   }
 }
+
+void OccupancyMapper::clear_disc(hal::Vec2 centre, double radius) { clear_strip(centre, centre, radius); }
 
 void OccupancyMapper::mark_obstacle(hal::Vec2 p) {
   Impl& m = *impl_;

@@ -50,6 +50,10 @@ class OccupancyMapper {
   const GridMap& grid() const;
   // Marks a disc as free (the robot's own footprint; a door just opened).
   void clear_disc(hal::Vec2 centre, double radius);
+  // Marks the cells within half_width of the segment a-b as free, at every
+  // level (a doorway whose leaf is gone: the LiDAR, close by, no longer
+  // reaches the levels where the leaf was seen from afar).
+  void clear_strip(hal::Vec2 a, hal::Vec2 b, double half_width);
   // An obstacle found by touch (the body stalled against it): the cell holding
   // p is occupied at every level of the band, as if the LiDAR had hit it
   // twice there; rays seeing it free at a level clear that level.

@@ -82,6 +82,10 @@ struct AssistDoneMsg {
   uint32_t request_id = 0;
   int requester = 0;
   bool success = true;
+  // A door opened: the opening the helper's LiDAR saw, end to end on the
+  // door's line, so that every robot clears the same cells of its map.
+  bool has_doorway = false;
+  hal::Vec2 doorway_a, doorway_b;
 };
 struct TerminationMsg {
   std::string reason;

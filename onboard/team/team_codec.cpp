@@ -51,7 +51,9 @@ struct Encoder {
   }
   json operator()(const AssistAcceptMsg& m) const { return {{"k", "accept"}, {"id", m.request_id}, {"q", m.requester}}; }
   json operator()(const AssistDoneMsg& m) const {
-    return {{"k", "done"}, {"id", m.request_id}, {"q", m.requester}, {"s", m.success}};
+    json j = {{"k", "done"}, {"id", m.request_id}, {"q", m.requester}, {"s", m.success}};
+    if (m.has_doorway) j["w"] = json::array({vec(m.doorway_a), vec(m.doorway_b)});
+    return j;
   }
   json operator()(const TerminationMsg& m) const { return {{"k", "over"}, {"r", m.reason}}; }
   json operator()(const SealedMsg& m) const { return {{"k", "sealed"}, {"n", m.kind}, {"b", json::binary(m.bytes)}}; }
@@ -99,7 +101,15 @@ TeamMessage decode_json(const json& j) {
     return AssistRequestMsg{j.at("id").get<uint32_t>(), j.at("t").get<std::string>(), vec_from(j.at("p")),
                             vec_from(j.at("a")), j.at("c").get<std::string>(), j.at("r").get<int>()};
   if (k == "accept") return AssistAcceptMsg{j.at("id").get<uint32_t>(), j.at("q").get<int>()};
-  if (k == "done") return AssistDoneMsg{j.at("id").get<uint32_t>(), j.at("q").get<int>(), j.at("s").get<bool>()};
+  if (k == "done") {
+    AssistDoneMsg m{j.at("id").get<uint32_t>(), j.at("q").get<int>(), j.at("s").get<bool>()};
+    if (const auto w = j.find("w"); w != j.end()) {
+      m.has_doorway = true;
+      m.doorway_a = vec_from(w->at(0));
+      m.doorway_b = vec_from(w->at(1));
+    }
+    return m;
+  }
   if (k == "over") return TerminationMsg{j.at("r").get<std::string>()};
   if (k == "sealed") {
     const auto kind = j.at("n").get<uint32_t>();

@@ -6,6 +6,8 @@
 // its garage that way). Real agents in the small building on the memory bus.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "onboard/reasoning/builtin_reasoner.hpp"
 #include "onboard/reasoning/latency_reasoner.hpp"
 #include "tests/integration/security/security_world.hpp"
@@ -24,6 +26,8 @@ constexpr double kJobLimitS = 150;
 struct Done {
   bool heard = false;
   bool success = false;
+  bool has_doorway = false;
+  hal::Vec2 doorway_a, doorway_b;
 };
 
 struct Fix {
@@ -57,7 +61,17 @@ class BlindDoorCheck final : public ImmediateAnswerer {
 struct JobResult {
   Done done;
   bool door_open = false;
+  int blocked_in_helper = -1, blocked_in_teammate = -1;  // doorway cells still occupied
 };
+
+// Occupied cells of the doorway's middle (the wall x 4.9..5.1, y 2.75..3.25):
+// where a robot passes once the door is open.
+int blocked_doorway_cells(const GridMap& g) {
+  int n = 0;
+  for (double y = 2.75; y <= 3.25 + 1e-9; y += g.resolution())
+    for (double x = 4.9; x <= 5.1 + 1e-9; x += g.resolution()) n += g.at_world(x, y) == Cell::Occupied;
+  return n;
+}
 
 JobResult run_job(SecurityWorld& w, hal::Vec2 p) {
   MemoryTeamLink listener(w.bus(), 9);
@@ -68,6 +82,9 @@ JobResult run_job(SecurityWorld& w, hal::Vec2 p) {
       if (const auto* d = std::get_if<AssistDoneMsg>(&e->body); d && d->request_id == kRequest) {
         out.done.heard = true;
         out.done.success = d->success;
+        out.done.has_doorway = d->has_doorway;
+        out.done.doorway_a = d->doorway_a;
+        out.done.doorway_b = d->doorway_b;
       }
     }
   };
@@ -78,6 +95,9 @@ JobResult run_job(SecurityWorld& w, hal::Vec2 p) {
   for (double until = w.time_s() + kJobLimitS; w.time_s() < until && !out.done.heard;) w.tick(pump);
   const auto* door = w.world().find_door("west_door");
   out.door_open = door && !door->blocks_passage();
+  w.run_for(0.5);  // the done message reaches the teammates
+  out.blocked_in_helper = blocked_doorway_cells(w.robot(kHelper).agent->map());
+  out.blocked_in_teammate = blocked_doorway_cells(w.robot(1).agent->map());
   return out;
 }
 
@@ -115,6 +135,21 @@ TEST_P(DoorJob, OpensTheDoorAndReportsOnlyWhatHappened) {
   EXPECT_EQ(r.done.success, r.door_open)
       << (r.done.success ? "reported opened, but the door is still closed" : "reported failed, but the door is open");
   EXPECT_TRUE(r.done.success) << "the door was not opened from the fix " << GetParam().name;
+  if (!r.done.success) return;
+  // The done message carries the opening the helper's LiDAR saw: on the
+  // door's line, inside its jambs, wide enough to pass.
+  ASSERT_TRUE(r.done.has_doorway);
+  for (const hal::Vec2 e : {r.done.doorway_a, r.done.doorway_b}) {
+    EXPECT_NEAR(e.x, 5.0, 0.2);
+    EXPECT_GE(e.y, 2.5 - 0.15);
+    EXPECT_LE(e.y, 3.5 + 0.15);
+  }
+  EXPECT_GE(std::hypot(r.done.doorway_b.x - r.done.doorway_a.x, r.done.doorway_b.y - r.done.doorway_a.y), 0.6);
+  // And the doorway is open in the maps: the helper's, and a teammate's
+  // that saw the leaf closed earlier (the leaf's high cells are never swept
+  // again by a LiDAR standing close by).
+  EXPECT_EQ(r.blocked_in_helper, 0) << "the opened doorway is still blocked in the helper's map";
+  EXPECT_EQ(r.blocked_in_teammate, 0) << "the opened doorway is still blocked in a teammate's map";
 }
 
 INSTANTIATE_TEST_SUITE_P(RoughFixes, DoorJob,

@@ -3,6 +3,7 @@
 // and a far wall behind it at y = 3.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -84,6 +85,26 @@ TEST(DoorwayView, OpenDoorwayIsOpenAndAsWideAsTheDoor) {
   const auto v = view_doorway(sweep(sensor, building(false, true)), sensor, {3.55, 7.0}, kNormal);
   EXPECT_EQ(v.state, DoorwayState::Open);
   EXPECT_NEAR(v.gap_m, 1.1, 0.25);
+  // Its ends lie on the door's line, within the jambs (x 3..4.1), as far
+  // apart as the gap is wide.
+  for (const hal::Vec2 e : {v.gap_a, v.gap_b}) {
+    EXPECT_NEAR(e.y, 7.0, 1e-9);
+    EXPECT_GE(e.x, 3.0 - 0.1);
+    EXPECT_LE(e.x, 4.1 + 0.1);
+  }
+  EXPECT_NEAR(std::hypot(v.gap_b.x - v.gap_a.x, v.gap_b.y - v.gap_a.y), v.gap_m, 1e-9);
+  EXPECT_NEAR((v.gap_a.x + v.gap_b.x) / 2, 3.55, 0.15) << "the gap is centred on the doorway";
+}
+
+TEST(DoorwayView, GapEndsDoNotDependOnWhereTheFixWas) {
+  const hal::Pose sensor{3.55, 7.6, 0.45, -M_PI / 2};
+  const auto scan = sweep(sensor, building(false));
+  const auto a = view_doorway(scan, sensor, {3.0, 7.0}, kNormal);
+  const auto b = view_doorway(scan, sensor, {4.1, 7.0}, kNormal);
+  ASSERT_EQ(a.state, DoorwayState::Open);
+  ASSERT_EQ(b.state, DoorwayState::Open);
+  EXPECT_NEAR(std::min(a.gap_a.x, a.gap_b.x), std::min(b.gap_a.x, b.gap_b.x), 0.1 + 1e-9);
+  EXPECT_NEAR(std::max(a.gap_a.x, a.gap_b.x), std::max(b.gap_a.x, b.gap_b.x), 0.1 + 1e-9);
 }
 
 TEST(DoorwayView, FixAtEitherEndOfTheDoorGivesTheSameVerdict) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <vector>
 
 #include "onboard/mapping/occupancy_mapper.hpp"
 #include "tests/unit/mapping/synthetic_maps.hpp"
@@ -132,6 +133,33 @@ TEST(OccupancyMapper, ClearedDiscIsReoccupiedByTheNextHit) {
   EXPECT_EQ(m.grid().at({50, 50}), Cell::Free);
   m.insert_scan(wall_scan(2.05, 5.03), {2.05, 5.05, 0.5, 0.0});
   EXPECT_EQ(m.grid().at({50, 50}), Cell::Occupied);
+}
+
+// A strip along a wall: the cells within its half width of the segment are
+// free (every level), the rest of the wall is left as it was, and the change
+// goes out in the delta.
+TEST(OccupancyMapper, ClearedStripFreesOnlyTheSegmentsCells) {
+  MapperConfig cfg;
+  cfg.point_stride = 1;
+  OccupancyMapper m(spec10x10(), cfg);
+  for (int i = 0; i < 30; ++i) m.insert_scan(wall_scan(2.05, 5.03), {2.05, 5.05, 0.5, 0.0});
+  const GridMap& g = m.grid();
+  std::vector<int> wall;
+  for (int y = 0; y < 100; ++y)
+    if (g.at({50, y}) == Cell::Occupied) wall.push_back(y);
+  ASSERT_GE(wall.size(), 8u);
+  (void)m.take_delta();
+  // The middle of the wall, from y 4.8 to y 5.3 on x = 5.05.
+  m.clear_strip({5.05, 4.8}, {5.05, 5.3}, 0.15);
+  for (int y : wall) {
+    const double wy = g.to_world({50, y}).y;
+    if (wy > 4.8 + 1e-9 && wy < 5.3 - 1e-9) {
+      EXPECT_EQ(g.at({50, y}), Cell::Free) << "y " << wy;
+    } else if (wy < 4.8 - 0.15 || wy > 5.3 + 0.15) {
+      EXPECT_EQ(g.at({50, y}), Cell::Occupied) << "y " << wy;
+    }
+  }
+  EXPECT_FALSE(m.take_delta().rle.empty());
 }
 
 // An obstacle felt by the body goes on the map as occupied, and out in the

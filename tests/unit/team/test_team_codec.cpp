@@ -50,6 +50,17 @@ TEST(TeamCodec, EveryKindRoundTrips) {
   EXPECT_TRUE(c.candidates[0].semantic);
   EXPECT_EQ(std::get<AllocationReview>(round_trip(AllocationReview{2, false, "no arm"})).feedback, "no arm");
   EXPECT_EQ(std::string(message_kind(TerminationMsg{})), "termination");
+
+  // A door opened, with and without the doorway the helper measured.
+  AssistDoneMsg done{9, 1, true, true, {3.1, 7.0}, {4.0, 7.0}};
+  auto d3 = std::get<AssistDoneMsg>(round_trip(done));
+  EXPECT_TRUE(d3.has_doorway);
+  EXPECT_DOUBLE_EQ(d3.doorway_a.x, 3.1);
+  EXPECT_DOUBLE_EQ(d3.doorway_b.x, 4.0);
+  EXPECT_DOUBLE_EQ(d3.doorway_b.y, 7.0);
+  auto d4 = std::get<AssistDoneMsg>(round_trip(AssistDoneMsg{9, 1, false}));
+  EXPECT_FALSE(d4.has_doorway);
+  EXPECT_FALSE(d4.success);
 }
 
 TEST(TeamCodec, GarbageIsRejectedNotThrown) {
