@@ -10,6 +10,8 @@ namespace dvlc::onboard {
 
 namespace {
 constexpr double kMaxSnapshotScanSkewS = 1.0;  // a sweep further from the images gives no depth
+constexpr double kTouchMarkS = 30.0;           // an obstacle felt, not seen, stays on the map this long
+constexpr double kTeammateContactM = 1.0;      // a stall this near a teammate's last pose: the teammate
 }  // namespace
 
 const char* to_string(Phase p) {
@@ -102,6 +104,33 @@ AgentStatus Agent::status() const {
   return s;
 }
 
+// Stalls against something the LiDAR does not show go on the map where the
+// body pushed, for kTouchMarkS. Not when a teammate stood there: its body is
+// no obstacle of the building (two robots meeting in a doorway marked it
+// closed for good, and the manipulator behind it never got out).
+void Agent::mark_contacts() {
+  const double t = now_s();
+  for (const auto& c : motion_.take_contacts()) {
+    bool teammate = false;
+    for (const auto& [id, m] : team_)
+      teammate = teammate || (!m.lost && m.heard_s >= 0 && std::hypot(c.x - m.pose.x, c.y - m.pose.y) < kTeammateContactM);
+    if (teammate) {
+      trace(cfg_.self.id, t, "contact at (%.2f, %.2f) is a teammate: not marked", c.x, c.y);
+      continue;
+    }
+    mapper_->mark_obstacle(c);
+    touch_marks_.emplace_back(c, t + kTouchMarkS);
+  }
+  for (auto it = touch_marks_.begin(); it != touch_marks_.end();) {
+    if (it->second > t) {
+      ++it;
+      continue;
+    }
+    mapper_->unmark_obstacle(it->first);
+    it = touch_marks_.erase(it);
+  }
+}
+
 void Agent::tick() {
   if (auto p = hal_.pose->latest()) {
     pose_ = p->pose;
@@ -122,7 +151,7 @@ void Agent::tick() {
   motion_.set_speed_factor(hal_.lidar ? scan_watchdog_.speed_factor(now_s()) : 1.0);
   if (!immobile()) {
     motion_.update(mapper_->grid(), pose_, now_s());
-    for (const auto& c : motion_.take_contacts()) mapper_->mark_obstacle(c);  // felt, not seen
+    mark_contacts();
   }
   if (phase_ == Phase::Allocating) allocation_tick();
   if (phase_ != Phase::Running) {

@@ -243,6 +243,11 @@ class Agent {
   std::vector<DoorRecord> doors_;
   std::unique_ptr<AssistJob> job_;
   std::vector<std::pair<hal::Vec2, double>> blacklist_;  // position, until (s)
+  // Obstacles felt, not seen (position, until): forgotten after a while, so
+  // that a stall against something that moved on does not wall a doorway
+  // off for good (no LiDAR sweep clears the levels it marked).
+  std::vector<std::pair<hal::Vec2, double>> touch_marks_;
+  void mark_contacts();
   std::map<std::pair<long, long>, int> goal_tries_;  // exploration goals ended, by 1 m cell
 
   std::map<Ticket, Pending> pending_;

@@ -21,7 +21,13 @@ constexpr double kRepeatedBlacklistS = 600.0;
 constexpr double kLookaheadM = 2.0;  // the next target is asked for this far from the current one
 constexpr double kCoverageRadius = 4.0;
 constexpr double kRoomCheckMarginM = 0.8;  // a room is checked from this far inside it
+// ... less the tolerance its entry goal is reached with: in a room no wider
+// than a doorway (a garage with a car in it) the entry goal is only just
+// that far inside, and a robot that stopped short of it was sent there again
+// and again.
+constexpr double kEntrySlackM = 0.4;
 constexpr double kOpenedDoorCueDepthM = 2.0;  // the cue beyond an opened door
+constexpr double kOpenedDoorCueMinDepthM = 0.5;  // at least this far through it
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 }  // namespace
 
@@ -50,11 +56,13 @@ std::vector<Candidate> Agent::current_candidates() {
     // Straight through the doorway (the wall's normal, away from the side it
     // was approached from: the approach point may be off to one side), far
     // enough in that the room is checked from there (kRoomCheckMarginM).
-    // A shallow room (a closet) gets its cue short of its far wall.
+    // A shallow room (a closet) gets its cue short of its far wall, and
+    // a room with something big just inside (a car 1 m behind a garage
+    // door) short of that: a cue on the obstacle is never offered.
     const hal::Vec2 nrm = door_normal(map, d.position, d.approach);
     double depth = kOpenedDoorCueDepthM;
     if (const auto hit = cast_map_ray(map, d.position, std::atan2(-nrm.y, -nrm.x), kOpenedDoorCueDepthM + 0.6))
-      depth = std::clamp(dist(*hit, d.position) - 0.6, 1.0, kOpenedDoorCueDepthM);
+      depth = std::clamp(dist(*hit, d.position) - 0.5, kOpenedDoorCueMinDepthM, kOpenedDoorCueDepthM);
     Candidate c;
     c.raw = d.position;
     c.position = {d.position.x - depth * nrm.x, d.position.y - depth * nrm.y};
@@ -152,7 +160,7 @@ void Agent::explore_tick() {
       // The region the robot is in now: ids change when the map is segmented
       // again, and the check itself asks what this room is.
       const int in_room = classified_rooms_.label_at(mapper_->grid(), here);
-      if (!room_check_ && classified_rooms_.well_inside(mapper_->grid(), here, in_room, kRoomCheckMarginM))
+      if (!room_check_ && classified_rooms_.well_inside(mapper_->grid(), here, in_room, kRoomCheckMarginM - kEntrySlackM))
         start_room_check(goal_->label.substr(5));
     }
     goal_.reset();

@@ -286,17 +286,22 @@ void Agent::rooms_tick() {
   const double t = now_s();
   if (t - last_rooms_s_ < cfg_.room_update_period_s || in_flight("rooms") || in_flight("place")) return;
   last_rooms_s_ = t;
-  rooms_ = segment_rooms(mapper_->grid(), cfg_.rooms);
-  attach_descriptions(mapper_->grid(), rooms_, scenes_);
+  // Rooms no wider than a doorway count here (a garage with a car in it):
+  // what a room is, and whether a robot has entered it. The wide regions
+  // keep the ids the exploration's segmentation gives them.
+  RoomSegConfig rc = cfg_.rooms;
+  rc.narrow_regions = true;
+  RoomSegmentation seg = segment_rooms(mapper_->grid(), rc);
+  attach_descriptions(mapper_->grid(), seg, scenes_);
   room_types_.clear();
   RoomClassificationRequest req;
-  for (const auto& r : rooms_.rooms) {
-    AreaObservation a = observe_area(rooms_, r.id, r.description, r.centroid);
+  for (const auto& r : seg.rooms) {
+    AreaObservation a = observe_area(seg, r.id, r.description, r.centroid);
     if (!a.objects.empty()) req.areas.push_back(std::move(a));
   }
   if (req.areas.empty()) return;
   classified_ = req;
-  classified_rooms_ = rooms_;
+  classified_rooms_ = std::move(seg);
   submit(make_request(cfg_.self.id, req), Pending{PromptType::RoomClassification, "rooms"});
 }
 
@@ -340,7 +345,8 @@ void Agent::on_place_selection(const Json& reply) {
   // Labelled only from well inside the region (a region can reach past an
   // open doorway); otherwise the robot goes in first.
   if (room_check_ || ruled_out(type, room)) return;
-  if (classified_rooms_.well_inside(mapper_->grid(), here, room, kEnteredMarginM)) {
+  // (Less the entry goal's tolerance: a robot sent in stops that short of it.)
+  if (classified_rooms_.well_inside(mapper_->grid(), here, room, kEnteredMarginM - kEntryToleranceM)) {
     if (!history_.already_found(type, {pose_.x, pose_.y}, 4.0)) start_room_check(type);
     return;
   }

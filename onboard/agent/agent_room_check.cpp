@@ -6,6 +6,7 @@
 // panorama, classified on its own, must give the same type before the room is
 // reported. Where it does not, that type is not sought in that region again
 // (for kInconclusiveCheckS only when the panorama looked like nothing).
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -19,10 +20,19 @@ namespace {
 constexpr double kCheckTimeoutS = 25.0;   // no fresh panorama by then: given up
 constexpr double kCheckPoseM = 1.0;       // the panorama must be taken here
 constexpr double kRuledOutRadiusM = 2.0;  // a rejected place near a region's centre rules it out
+constexpr double kCheckHoldS = 5.0;       // a robot checking a room waits this long for its panorama
 constexpr double kInconclusiveCheckS = 90.0;  // an "Unknown" check rules the place out this long
 }  // namespace
 
 void Agent::start_room_check(const std::string& type) {
+  // The panorama must be taken here: a robot still on its way (into the
+  // room it was sent to) stops, and decides nothing new until then.
+  if (goal_) {
+    motion_.stop();
+    goal_.reset();
+    link_.publish(GoalMsg{false, {}});
+  }
+  wait_until_s_ = std::max(wait_until_s_, now_s() + kCheckHoldS);
   room_check_ = RoomCheck{type, {pose_.x, pose_.y}, now_s(), false, {}};
   last_summary_s_ = -1e9;  // a panorama at the next perception round
   trace(cfg_.self.id, now_s(), "room check: is this the %s?", type.c_str());
@@ -34,13 +44,19 @@ void Agent::room_check_scene(const Pending& p, const std::string& statement) {
     room_check_.reset();
     return;
   }
-  if (std::hypot(p.snap->pose.x - room_check_->at.x, p.snap->pose.y - room_check_->at.y) > kCheckPoseM) return;
+  if (std::hypot(p.snap->pose.x - room_check_->at.x, p.snap->pose.y - room_check_->at.y) > kCheckPoseM) {
+    trace(cfg_.self.id, now_s(), "room check: panorama taken at (%.1f, %.1f), not where the check is (%.1f, %.1f)",
+          p.snap->pose.x, p.snap->pose.y, room_check_->at.x, room_check_->at.y);
+    return;
+  }
   const auto here = mapper_->grid().to_cell(room_check_->at.x, room_check_->at.y);
   AreaObservation a =
       observe_area(classified_rooms_, classified_rooms_.label_at(mapper_->grid(), here), statement, room_check_->at);
   a.id = "0";
   room_check_->req.areas = {a};
   room_check_->asked = true;
+  trace(cfg_.self.id, now_s(), "room check: asked about region %d (%zu objects)", classified_rooms_.label_at(mapper_->grid(), here),
+        a.objects.size());
   submit(make_request(cfg_.self.id, room_check_->req), Pending{PromptType::RoomClassification, "room_check"});
 }
 
@@ -50,6 +66,7 @@ void Agent::on_room_check(const Json& reply) {
   room_check_.reset();
   auto r = parse_room_classification(reply, check.req);
   if (!r.ok()) {
+    trace(cfg_.self.id, now_s(), "room check: %s", r.error.c_str());
     emit(AgentEventKind::Fallback, "room_check: " + r.error);
     return;
   }

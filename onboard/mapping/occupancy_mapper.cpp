@@ -421,6 +421,13 @@ void OccupancyMapper::mark_obstacle(hal::Vec2 p) {
   m.project(i);  // own and merged cell, and the delta
 }
 
+void OccupancyMapper::unmark_obstacle(hal::Vec2 p) {
+  const CellIndex c = impl_->grid.to_cell(p.x, p.y);
+  if (!impl_->grid.in_bounds(c)) return;
+  const hal::Vec2 centre = impl_->grid.to_world(c);
+  clear_strip(centre, centre, 0.25 * impl_->grid.resolution());
+}
+
 size_t OccupancyMapper::memory_bytes() const {
   const Impl& m = *impl_;
   const size_t n = m.own.size();

@@ -58,6 +58,9 @@ class OccupancyMapper {
   // p is occupied at every level of the band, as if the LiDAR had hit it
   // twice there; rays seeing it free at a level clear that level.
   void mark_obstacle(hal::Vec2 p);
+  // Forgets such a mark: the cell holding p is free at every level after one
+  // observation, until the LiDAR hits it again (and shared as such).
+  void unmark_obstacle(hal::Vec2 p);
   size_t memory_bytes() const;
   const MapperStats& stats() const;
   // Own observations only (what take_delta reports), before fusion.

@@ -11,7 +11,14 @@
 //    walls but does not flood through a doorway into the next space. Free
 //    cells no seed reaches stay unlabelled (-1): doorways, narrow corridors,
 //    partly seen space beyond an opening.
-// 5. Regions smaller than min_room_area are dropped.
+// 5. With narrow_regions, the same once more at a body's scale, over the
+//    cells still unlabelled:
+//    seeds where a disc of kNarrowSeedRadiusM fits, grown over the
+//    unlabelled free cells such discs cover (the opening at that scale).
+//    Space no wider than a doorway anywhere (a garage with a car in it, a
+//    narrow corridor or closet) is a region too; LiDAR ray fingers fanning
+//    out beyond an opening are not covered, and slivers seed nothing.
+// 6. Regions smaller than min_room_area are dropped.
 #include "onboard/mapping/room_segmentation.hpp"
 
 #include <algorithm>
@@ -25,8 +32,10 @@ namespace dvlc::onboard {
 namespace {
 // Buffers kept between calls (one set per thread): a segmentation runs at
 // every decision on a map of fixed size.
+constexpr double kNarrowSeedRadiusM = 0.3;
+
 struct SegScratch {
-  cv::Mat free_mask, eroded, cc, reach;
+  cv::Mat free_mask, eroded, cc, reach, narrow, narrow_cc, narrow_reach;
   std::vector<uint8_t> fl;
   std::vector<int> lab;
   std::vector<uint32_t> frontier, next;
@@ -55,8 +64,7 @@ RoomSegmentation segment_rooms(const GridMap& map, const RoomSegConfig& cfg) {
   cv::Mat& eroded = sc.eroded;
   cv::erode(free_mask, eroded, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
   cv::Mat& cc = sc.cc;
-  const int n_seeds = cv::connectedComponents(eroded, cc, 8, CV_32S) - 1;  // label 0 is background
-  if (n_seeds <= 0) return out;
+  const int n_wide = std::max(0, cv::connectedComponents(eroded, cc, 8, CV_32S) - 1);  // label 0 is background
   cv::Mat& reach = sc.reach;
   cv::dilate(eroded, reach, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
 
@@ -121,40 +129,85 @@ RoomSegmentation segment_rooms(const GridMap& map, const RoomSegConfig& cfg) {
   struct Box {
     int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1, y1 = -1;
   };
-  std::vector<Box> box(static_cast<size_t>(n_seeds));
-  for (int y = 0; y < h; ++y) {
-    const int* lr = lab.data() + static_cast<size_t>(y + 1) * W + 1;
-    for (int x = 0; x < w; ++x) {
-      if (lr[x] < 0) continue;
-      Box& b = box[static_cast<size_t>(lr[x])];
-      b.x0 = std::min(b.x0, x);
-      b.y0 = std::min(b.y0, y);
-      b.x1 = std::max(b.x1, x);
-      b.y1 = std::max(b.y1, y);
+  std::vector<Box> box;
+  // Phase 2: the corners the disc cannot reach, up to `steps` + 1 steps
+  // further, but never beyond the region's rectangle: a label does not flow
+  // out through a doorway into the space beyond. Only labels from `first` on
+  // move, and only labelled cells next to an unlabelled free one can pass a
+  // label on: the others are left out of the first frontier (the order of the
+  // rest is kept, so the result is the same).
+  auto fill_corners = [&](int first, int n_labels, int steps) {
+    box.assign(static_cast<size_t>(n_labels), Box{});
+    for (int y = 0; y < h; ++y) {
+      const int* lr = lab.data() + static_cast<size_t>(y + 1) * W + 1;
+      for (int x = 0; x < w; ++x) {
+        if (lr[x] < first) continue;
+        Box& b = box[static_cast<size_t>(lr[x])];
+        b.x0 = std::min(b.x0, x);
+        b.y0 = std::min(b.y0, y);
+        b.x1 = std::max(b.x1, x);
+        b.y1 = std::max(b.y1, y);
+      }
+    }
+    frontier.clear();
+    for (int y = 0; y < h; ++y) {
+      const size_t p0 = static_cast<size_t>(y + 1) * W + 1;
+      for (int x = 0; x < w; ++x) {
+        const size_t i = p0 + x;
+        if (lab[i] < first) continue;
+        bool open = false;
+        for (const Nb& nb : nbs) open = open || ((fl[i + nb.off] & 1) && lab[i + nb.off] < 0);
+        if (open) frontier.push_back(static_cast<uint32_t>(i));
+      }
+    }
+    for (int step = 0; step <= steps && !frontier.empty(); ++step)
+      grow([&](size_t j, int l) {
+        const Box& b = box[static_cast<size_t>(l)];
+        const int x = static_cast<int>(j % W) - 1, y = static_cast<int>(j / W) - 1;
+        return x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1;
+      });
+  };
+  fill_corners(0, n_wide, r);
+
+  // Phase 3: the space still unlabelled, at a body's scale.
+  int n_seeds = n_wide;
+  {
+    const int rn = std::max(1, static_cast<int>(std::lround(kNarrowSeedRadiusM / res)));
+    if (cfg.narrow_regions && rn < r) {
+      const cv::Mat small = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * rn + 1, 2 * rn + 1));
+      cv::Mat& narrow = sc.narrow;
+      cv::erode(free_mask, narrow, small, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+      for (int y = 0; y < h; ++y) {
+        uint8_t* row = narrow.ptr<uint8_t>(y);
+        const int* lr = lab.data() + static_cast<size_t>(y + 1) * W + 1;
+        for (int x = 0; x < w; ++x)
+          if (lr[x] >= 0) row[x] = 0;
+      }
+      cv::Mat& ncc = sc.narrow_cc;
+      const int n_narrow = cv::connectedComponents(narrow, ncc, 8, CV_32S) - 1;
+      if (n_narrow > 0) {
+        cv::Mat& nreach = sc.narrow_reach;
+        cv::dilate(narrow, nreach, small, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+        frontier.clear();
+        for (int y = 0; y < h; ++y) {
+          const int* cm = ncc.ptr<int>(y);
+          const uint8_t* rm = nreach.ptr<uint8_t>(y);
+          const size_t p0 = static_cast<size_t>(y + 1) * W + 1;
+          for (int x = 0; x < w; ++x) {
+            if (rm[x]) fl[p0 + x] |= 4;
+            if (cm[x] > 0) {
+              lab[p0 + x] = n_wide + cm[x] - 1;
+              frontier.push_back(static_cast<uint32_t>(p0 + x));
+            }
+          }
+        }
+        while (!frontier.empty()) grow([&](size_t j, int) { return (fl[j] & 4) != 0; });
+        n_seeds += n_narrow;
+        fill_corners(n_wide, n_seeds, rn);
+      }
     }
   }
-  // Phase 2: the corners the disc cannot reach, up to r + 1 steps further,
-  // but never beyond the region's rectangle: a label does not flow out
-  // through a doorway into the space beyond. Only labelled cells next to an
-  // unlabelled free one can pass a label on: the others are left out of the
-  // first frontier (the order of the rest is kept, so the result is the same).
-  frontier.clear();
-  for (int y = 0; y < h; ++y) {
-    const size_t p0 = static_cast<size_t>(y + 1) * W + 1;
-    for (int x = 0; x < w; ++x) {
-      const size_t i = p0 + x;
-      if (lab[i] < 0) continue;
-      bool open = false;
-      for (const Nb& nb : nbs) open = open || ((fl[i + nb.off] & 1) && lab[i + nb.off] < 0);
-      if (open) frontier.push_back(static_cast<uint32_t>(i));
-    }
-  }
-  for (int step = 0; step <= r && !frontier.empty(); ++step)
-    grow([&](size_t j, int l) {
-      const Box& b = box[static_cast<size_t>(l)];
-      const int x = static_cast<int>(j % W) - 1, y = static_cast<int>(j / W) - 1;
-      return x >= b.x0 && x <= b.x1 && y >= b.y0 && y <= b.y1;
-    });
+  if (n_seeds <= 0) return out;
 
   // Region statistics, size filter, renumbering in seed order.
   struct Acc {

@@ -14,6 +14,12 @@ namespace dvlc::onboard {
 struct RoomSegConfig {
   double door_width = 1.5;   // passages narrower than this split regions (m)
   double min_room_area = 3.0;  // m^2; smaller blobs are not rooms
+  // Also segment, at a body's scale, the space no wider than a doorway
+  // anywhere (see room_segmentation.cpp, step 5). For telling what a room is
+  // and whether a robot is in it; not for exploration candidates, which
+  // need the space beyond the rooms left unlabelled (a room seen only
+  // through its doorway would look explored).
+  bool narrow_regions = false;
 };
 
 struct RoomRegion {

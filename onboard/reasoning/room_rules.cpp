@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "hal/object_vocabulary.hpp"
 #include "onboard/reasoning/reply_validator.hpp"
 #include "onboard/reasoning/task_language.hpp"
 
@@ -72,7 +73,14 @@ std::pair<std::string, std::string> parse_area_object(const std::string& entry) 
 std::string classify_objects(const std::vector<std::string>& classes, double width, double height) {
   const int n = static_cast<int>(classes.size());
   const double lo = std::min(width, height), hi = std::max(width, height);
-  if (lo > 0 && hi >= kCorridorAspect * lo && n <= kCorridorMaxObjects) return "Corridor";
+  // A long and narrow area is a passage, unless a motor vehicle stands in it
+  // (the vocabulary's vehicles taller than a bicycle): a garage a car fills
+  // but for a strip along it.
+  bool vehicle = false;
+  for (const auto& c : classes)
+    if (const hal::ObjectClass* oc = hal::find_object_class(c))
+      vehicle = vehicle || (oc->kind == hal::ObjectKind::Vehicle && oc->extent > 1.2);
+  if (lo > 0 && hi >= kCorridorAspect * lo && n <= kCorridorMaxObjects && !vehicle) return "Corridor";
   if (n == 0) return "Unknown";
 
   std::map<std::string, int> score;

@@ -176,6 +176,13 @@ TEST(OccupancyMapper, MarkedObstacleIsOccupiedAndShared) {
   EXPECT_EQ(m.own_at({35, 50}), Cell::Occupied);
   EXPECT_FALSE(m.take_delta().rle.empty());
   m.mark_obstacle({-5.0, 3.0});  // off the map: ignored
+  // Forgotten again: free, and shared as such.
+  (void)m.take_delta();
+  m.unmark_obstacle(m.grid().to_world({35, 50}));
+  EXPECT_EQ(m.grid().at({35, 50}), Cell::Free);
+  EXPECT_EQ(m.grid().at({50, 50}), Cell::Occupied) << "only the marked cell";
+  EXPECT_FALSE(m.take_delta().rle.empty());
+  m.unmark_obstacle({-5.0, 3.0});  // off the map: ignored
 }
 
 TEST(OccupancyMapper, HouseScanMapsTheHall) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "onboard/mapping/room_segmentation.hpp"
 #include "tests/unit/mapping/synthetic_maps.hpp"
 
@@ -7,7 +9,9 @@ namespace dvlc::onboard {
 namespace {
 
 using testing::closed_room;
+using testing::door_h;
 using testing::door_v;
+using testing::fill_world;
 using testing::make_grid;
 
 TEST(RoomSegmentation, TwoRoomsJoinedByADoorAreTwoRegions) {
@@ -46,7 +50,9 @@ TEST(RoomSegmentation, WellInsideOnlyAwayFromTheDoorway) {
   // In the doorway the other room's free cells are within reach: not entered.
   const CellIndex door = g.to_cell(5.0, 3.0);
   const int at_door = seg.label_at(g, door);
-  if (at_door >= 0) EXPECT_FALSE(seg.well_inside(g, door, at_door, 0.8));
+  if (at_door >= 0) {
+    EXPECT_FALSE(seg.well_inside(g, door, at_door, 0.8));
+  }
   const CellIndex near_door = g.to_cell(5.35, 3.0);
   EXPECT_FALSE(seg.well_inside(g, near_door, right, 0.8));
   // Beside the wall (not the door) the other side's cells are behind a wall,
@@ -73,6 +79,58 @@ TEST(RoomSegmentation, SmallBlobsAreNotRooms) {
   GridMap g = make_grid(12, 8);
   closed_room(g, 1, 1, 2.6, 2.6);  // 1.6 x 1.6 m < 3 m^2
   EXPECT_TRUE(segment_rooms(g, RoomSegConfig{}).rooms.empty());
+}
+
+// A garage whose car leaves only strips about 1 m wide around it: no disc
+// of the door width fits anywhere, but it is a room all the same (the
+// garage the mission asks for was never a region, so never checked), and
+// the office it opens into stays a room of its own.
+TEST(RoomSegmentation, RoomNoWiderThanADoorwayAnywhereIsStillARegion) {
+  GridMap g = make_grid(12, 10);
+  closed_room(g, 1, 1, 7, 5);  // the garage, 6 x 4 m
+  closed_room(g, 1, 5, 7, 9);  // the office above it
+  door_h(g, 5, 4.5, 5.5);      // a 1 m door between them
+  fill_world(g, 2.0, 2.1, 6.0, 3.9, Cell::Occupied);  // the car: 1.0 m strips around it
+  RoomSegConfig cfg;
+  cfg.narrow_regions = true;
+  EXPECT_EQ(segment_rooms(g, RoomSegConfig{}).label_at(g, g.to_cell(4.0, 4.5)), -1) << "only when asked for";
+  const RoomSegmentation seg = segment_rooms(g, cfg);
+  const int garage = seg.label_at(g, g.to_cell(4.0, 4.5));
+  const int office = seg.label_at(g, g.to_cell(4.0, 7.0));
+  ASSERT_GE(garage, 0) << "the strips around the car are no region";
+  ASSERT_GE(office, 0);
+  EXPECT_NE(garage, office);
+  // The strip on the far side of the car belongs to a garage region too,
+  // and no garage region reaches into the office.
+  EXPECT_GE(seg.label_at(g, g.to_cell(4.0, 1.5)), 0);
+  EXPECT_NE(seg.label_at(g, g.to_cell(4.0, 1.5)), office);
+  for (int y = g.to_cell(0, 5.5).y; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x)
+      if (seg.label_at(g, {x, y}) >= 0) {
+        EXPECT_EQ(seg.label_at(g, {x, y}), office) << x << "," << y;
+      }
+  // A robot in the strip away from the door has entered the garage.
+  EXPECT_TRUE(seg.well_inside(g, g.to_cell(2.0, 4.5), garage, 0.8));
+  EXPECT_FALSE(seg.well_inside(g, g.to_cell(5.0, 4.8), garage, 0.8)) << "in front of the door";
+}
+
+// Free rays fanning out into the unknown (one cell wide) seed no region.
+TEST(RoomSegmentation, RayFingersAreNoRegion) {
+  GridMap g = make_grid(12, 10);
+  closed_room(g, 1, 1, 5, 5);
+  door_v(g, 5, 2.5, 3.5);
+  for (int k = -4; k <= 4; ++k) {  // rays from the doorway into the unknown
+    const double a = k * 0.08;
+    for (double d = 0; d < 6.0; d += 0.05) {
+      const CellIndex c = g.to_cell(5.1 + d * std::cos(a), 3.0 + d * std::sin(a));
+      if (g.in_bounds(c)) g.set(c, Cell::Free);
+    }
+  }
+  RoomSegConfig cfg;
+  cfg.narrow_regions = true;
+  const RoomSegmentation seg = segment_rooms(g, cfg);
+  EXPECT_EQ(seg.rooms.size(), 1u);
+  EXPECT_EQ(seg.label_at(g, g.to_cell(9.0, 3.0)), -1);
 }
 
 TEST(RoomSegmentation, HouseHasFiveRooms) {

@@ -31,6 +31,9 @@ TEST(RoomRules, CorridorByShape) {
   EXPECT_EQ(type_of(12, 2, {"bed,1,1", "bed,3,1", "wardrobe,5,1", "lamp,7,1", "bed,9,1"}), "Bedroom")
       << "a long area with five objects goes by its contents";
   EXPECT_EQ(type_of(5, 2, {}), "Unknown") << "aspect below 3";
+  // A garage a car fills but for a strip along it is long and narrow too.
+  EXPECT_EQ(type_of(7.8, 1.2, {"car,3,1", "toolbox,1,1"}), "Garage");
+  EXPECT_EQ(type_of(7.8, 1.2, {"bicycle,3,1", "plant,1,1"}), "Corridor") << "a bicycle does stand in a hallway";
 }
 
 TEST(RoomRules, DenseDominantFunction) {
