@@ -21,11 +21,6 @@ constexpr double kRepeatedBlacklistS = 600.0;
 constexpr double kLookaheadM = 2.0;  // the next target is asked for this far from the current one
 constexpr double kCoverageRadius = 4.0;
 constexpr double kRoomCheckMarginM = 0.8;  // a room is checked from this far inside it
-// ... less the tolerance its entry goal is reached with: in a room no wider
-// than a doorway (a garage with a car in it) the entry goal is only just
-// that far inside, and a robot that stopped short of it was sent there again
-// and again.
-constexpr double kEntrySlackM = 0.4;
 constexpr double kOpenedDoorCueDepthM = 2.0;  // the cue beyond an opened door
 constexpr double kOpenedDoorCueMinDepthM = 0.5;  // at least this far through it
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
@@ -160,8 +155,22 @@ void Agent::explore_tick() {
       // The region the robot is in now: ids change when the map is segmented
       // again, and the check itself asks what this room is.
       const int in_room = classified_rooms_.label_at(mapper_->grid(), here);
-      if (!room_check_ && classified_rooms_.well_inside(mapper_->grid(), here, in_room, kRoomCheckMarginM - kEntrySlackM))
-        start_room_check(goal_->label.substr(5));
+      // The full margin: with the entry goal's tolerance taken off (0.4 m),
+      // a robot that arrived at once at an entry point 0.2 m away checked
+      // a corridor's end, holding a car seen through the garage door, as the
+      // garage (FaultMissions.RestartedRobotCatchesUpWithTheTeam).
+      // And only where that region is not classified as something else
+      // meanwhile: re-segmented, the corridor's end the robot was sent to
+      // had become part of the corridor, and a panorama from there, with a
+      // car seen through the garage door, reported the garage in the
+      // corridor once the robot waited for it.
+      const std::string wanted = goal_->label.substr(5);
+      std::string here_type = "Unknown";
+      for (const auto& r : classified_rooms_.rooms)
+        if (r.id == in_room) here_type = r.area_type;
+      if (!room_check_ && (here_type == wanted || here_type == "Unknown") &&
+          classified_rooms_.well_inside(mapper_->grid(), here, in_room, kRoomCheckMarginM))
+        start_room_check(wanted);
     }
     goal_.reset();
     link_.publish(GoalMsg{false, {}});

@@ -286,9 +286,9 @@ void Agent::rooms_tick() {
   const double t = now_s();
   if (t - last_rooms_s_ < cfg_.room_update_period_s || in_flight("rooms") || in_flight("place")) return;
   last_rooms_s_ = t;
-  // Rooms no wider than a doorway count here (a garage with a car in it):
-  // what a room is, and whether a robot has entered it. The wide regions
-  // keep the ids the exploration's segmentation gives them.
+  // Rooms no wider than a doorway (a garage with a car in it) are meant to
+  // count here: what a room is, and whether a robot has entered it. The
+  // wide regions keep the ids the exploration's segmentation gives them.
   RoomSegConfig rc = cfg_.rooms;
   rc.narrow_regions = true;
   RoomSegmentation seg = segment_rooms(mapper_->grid(), rc);
@@ -345,8 +345,7 @@ void Agent::on_place_selection(const Json& reply) {
   // Labelled only from well inside the region (a region can reach past an
   // open doorway); otherwise the robot goes in first.
   if (room_check_ || ruled_out(type, room)) return;
-  // (Less the entry goal's tolerance: a robot sent in stops that short of it.)
-  if (classified_rooms_.well_inside(mapper_->grid(), here, room, kEnteredMarginM - kEntryToleranceM)) {
+  if (classified_rooms_.well_inside(mapper_->grid(), here, room, kEnteredMarginM)) {
     if (!history_.already_found(type, {pose_.x, pose_.y}, 4.0)) start_room_check(type);
     return;
   }
