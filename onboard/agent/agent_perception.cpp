@@ -14,6 +14,7 @@
 #include "onboard/agent/scene_objects.hpp"
 #include "onboard/perception/grounding.hpp"
 #include "onboard/reasoning/reply_validator.hpp"
+#include "onboard/reasoning/task_language.hpp"
 
 namespace dvlc::onboard {
 
@@ -27,6 +28,15 @@ constexpr double kEntryToleranceM = 0.4;    // and is reached this closely
 constexpr double kAboveFurnitureZ = 1.25;  // m, world
 
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+// How high the top of what the model named usually is ("mug": a cup, on a
+// counter), for grounding it where the LiDAR does not reach it.
+std::optional<double> typical_top_z(const std::string& object) {
+  const auto cls = object_class_of(object);
+  const hal::ObjectClass* c = cls ? hal::find_object_class(*cls) : nullptr;
+  if (!c) return std::nullopt;
+  return c->default_height;
+}
 
 std::set<int> team_ids(const std::vector<RobotDescription>& team) {
   std::set<int> s;
@@ -98,11 +108,11 @@ void Agent::on_grounding(const Pending& p, const Json& reply) {
   }
   const double mount = hal_.lidar ? hal_.lidar->mount_height() : 0.0;
   auto g = ground_box(r.value->box, p.snap->cameras[p.camera], p.snap->pose, p.snap->scan, mount, mapper_->grid(),
-                      cfg_.grounding);
+                      cfg_.grounding, typical_top_z(p.object));
   trace(cfg_.self.id, now_s(), "ground %s: box [%d %d %d %d] cam %d from (%.2f, %.2f) -> %s (%.2f, %.2f) range %.2f, %d points%s",
         p.object.c_str(), r.value->box.x_min, r.value->box.y_min, r.value->box.x_max, r.value->box.y_max, p.camera,
         p.snap->pose.x, p.snap->pose.y, g.ok ? "" : "FAILED", g.position.x, g.position.y, g.range, g.points,
-        g.ray_fallback ? " (ray through the map)" : "");
+        g.height_prior ? " (from its typical height)" : g.ray_fallback ? " (ray through the map)" : "");
   if (!g.ok || !cfg_.geofence.contains(g.position)) {
     emit(AgentEventKind::Fallback, "bad_grounding: " + p.object);
     return;

@@ -18,6 +18,7 @@ namespace dvlc::onboard {
 
 namespace {
 constexpr double kMinFloorElevation = 0.05;  // rad below the horizon for a floor range
+constexpr double kMinPriorDepression = 0.2;  // rad below the horizon for a range from a typical height
 // The box's bottom band (rows), where a cluster is taken for an occluder or a
 // support when another shows above it: this share of the box, at least this
 // many pixels.
@@ -119,7 +120,7 @@ PartialView partial_view(const BoundingBox& box, int image_width, int image_heig
 
 GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera, const hal::Pose& body,
                            const hal::LidarScan& scan, double lidar_mount_height, const GridMap& map,
-                           const GroundingConfig& cfg) {
+                           const GroundingConfig& cfg, std::optional<double> top_z) {
   GroundingResult r;
   if (box.width() <= 0 || box.height() <= 0 || camera.width <= 0 || camera.height <= 0 || camera.hfov <= 0)
     return r;
@@ -251,6 +252,23 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   r.range = std::min(ray_range, floor_range);
   r.position = {body.x + r.range * std::cos(r.bearing), body.y + r.range * std::sin(r.bearing)};
   if (hit && ray_range <= floor_range) r.position = *hit;
+  // An object of a known typical height seen from above, below the LiDAR's
+  // rings (a cup on a counter under a drone: 2 points in its box, and the
+  // ray went on to the wall 2 m behind it): its top edge's depression gives
+  // the range at which that top stands. Only where the camera looks down on
+  // it steeply (10 cm of height error is then at most 0.5 m of range) and
+  // nearer than both bounds above.
+  if (top_z && *top_z < camera_z) {
+    const double top = pixel_elevation(camera, box.y_min - 0.5);
+    if (top < -kMinPriorDepression) {
+      const double prior_range = (camera_z - *top_z) / std::tan(-top);
+      if (prior_range < r.range) {
+        r.range = prior_range;
+        r.height_prior = true;
+        r.position = {body.x + r.range * std::cos(r.bearing), body.y + r.range * std::sin(r.bearing)};
+      }
+    }
+  }
   r.z = camera_z + r.range * std::tan(elevation);
   return r;
 }

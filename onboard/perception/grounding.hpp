@@ -32,6 +32,7 @@ struct GroundingResult {
   double bearing = 0;   // world bearing of the box centre
   int points = 0;       // LiDAR points used (the cluster's), or in the box when ray_fallback
   bool ray_fallback = false;
+  bool height_prior = false;  // ray_fallback, the range from top_z (see ground_box)
 };
 
 // `body` is the robot pose when the image was taken; the camera sits at
@@ -51,9 +52,14 @@ constexpr double kFloorZ = 0.05;  // m
 // something in front. None when the box can be grounded.
 enum class PartialView { None, CutByImageSide, Sliver };
 PartialView partial_view(const BoundingBox& box, int image_width, int image_height);
+// `top_z`: the typical height of the object's top above the floor, where
+// its class is known (a cup on a counter, a clock on a wall). Used only
+// without a LiDAR cluster, when the box's top edge lies at least 0.2 rad
+// below the horizon: the range at which that edge meets top_z, when nearer
+// than the map ray and the floor bound (height_prior is then set).
 GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera, const hal::Pose& body,
                            const hal::LidarScan& scan, double lidar_mount_height, const GridMap& map,
-                           const GroundingConfig& cfg);
+                           const GroundingConfig& cfg, std::optional<double> top_z = std::nullopt);
 
 // The camera model (the simulator renders this way). Pinhole with
 //   cx = width / 2, cy = height / 2, fx = (width / 2) / tan(hfov / 2), fy = fx

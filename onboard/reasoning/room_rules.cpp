@@ -22,13 +22,13 @@ const std::vector<Extra>& extras() {
   static const std::vector<Extra> kExtras = {
       {"sink", {{"Bathroom", 1}, {"Toilet", 1}, {"Kitchen", 1}}},
       {"toilet", {{"Toilet", 2}, {"Bathroom", 1}}},
-      {"washing_machine", {{"Bathroom", 2}, {"Storage Room", 1}, {"Kitchen", 1}}},
+      {"washing_machine", {{"Laundry Room", 3}, {"Bathroom", 2}, {"Storage Room", 1}, {"Kitchen", 1}}},
       {"cup", {{"Kitchen", 2}, {"Office", 1}, {"Living Room", 1}, {"Meeting Room", 1}}},
-      {"desk", {{"Office", 2}, {"Bedroom", 1}}},
+      {"desk", {{"Office", 2}, {"Bedroom", 1}, {"Reception", 1}}},
       {"bookshelf", {{"Office", 2}, {"Living Room", 1}}},
       {"tv", {{"Living Room", 2}, {"Bedroom", 1}}},
       {"whiteboard", {{"Meeting Room", 2}, {"Office", 1}}},
-      {"cabinet", {{"Storage Room", 2}, {"Office", 1}, {"Kitchen", 1}}},
+      {"cabinet", {{"Storage Room", 2}, {"Office", 1}, {"Kitchen", 1}, {"Laundry Room", 1}}},
       {"crate", {{"Storage Room", 2}, {"Garage", 1}}},
       {"toolbox", {{"Garage", 2}, {"Storage Room", 1}}},
       {"barrel", {{"Storage Room", 1}, {"Garage", 1}}},
@@ -86,11 +86,15 @@ std::string classify_objects(const std::vector<std::string>& classes, double wid
   std::map<std::string, int> score;
   std::vector<std::set<std::string>> compat;  // one set per indicative object
   int chairs = 0;
-  bool table = false, computer = false;
+  bool table = false, computer = false, whiteboard = false, plant = false, desk = false, shelves = false;
   for (const auto& c : classes) {
     chairs += c == "chair";
     table = table || c == "table";
     computer = computer || c == "computer" || c == "laptop";
+    whiteboard = whiteboard || c == "whiteboard";
+    plant = plant || c == "plant";
+    desk = desk || c == "desk";
+    shelves = shelves || c == "bookshelf" || c == "cabinet";
     const auto ev = room_evidence(c);
     if (ev.empty()) continue;
     std::set<std::string> s;
@@ -100,9 +104,27 @@ std::string classify_objects(const std::vector<std::string>& classes, double wid
     }
     compat.push_back(std::move(s));
   }
-  if (table && chairs >= 3 && !computer) {  // group furniture without personal devices
+  // Seats for a group without personal devices: a whiteboard makes it a
+  // meeting room; a row of chairs with a plant, a waiting room; three or
+  // more at a table, a meeting room still; two at a table, a dining room
+  // (a kitchen's appliances outweigh it).
+  if (!computer && whiteboard && table && chairs >= 2) {
     score["Meeting Room"] += 3;
-    compat.push_back({"Meeting Room", "Kitchen", "Living Room"});
+    compat.push_back({"Meeting Room", "Office"});
+  } else if (!computer && chairs >= 3 && plant) {
+    score["Waiting Room"] += 4;
+    compat.push_back({"Waiting Room", "Meeting Room", "Living Room"});
+  } else if (!computer && table && chairs >= 3) {
+    score["Meeting Room"] += 3;
+    compat.push_back({"Meeting Room", "Kitchen", "Living Room", "Dining Room"});
+  } else if (!computer && table && chairs >= 2) {
+    score["Dining Room"] += 3;
+    compat.push_back({"Dining Room", "Kitchen", "Meeting Room", "Living Room"});
+  }
+  // A desk with a plant and a seat but nothing to file or read: a front desk.
+  if (desk && plant && chairs >= 1 && !shelves && !computer) {
+    score["Reception"] += 3;
+    compat.push_back({"Reception", "Office"});
   }
   if (score.empty()) return "Unknown";
 

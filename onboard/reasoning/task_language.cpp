@@ -11,9 +11,11 @@ namespace dvlc::onboard {
 
 namespace {
 
-constexpr std::array<std::string_view, 11> kRoomTypes = {"Living Room", "Office",  "Meeting Room", "Storage Room",
-                                                         "Toilet",      "Bathroom", "Garage",      "Bedroom",
-                                                         "Kitchen",     "Corridor", "Ward"};
+// The paper's ten types, the hospital's ward, and rooms that homes and
+// hospitals commonly have besides (a mission may ask for any of them).
+constexpr std::array<std::string_view, 15> kRoomTypes = {
+    "Living Room", "Office",   "Meeting Room", "Storage Room", "Toilet",       "Bathroom",     "Garage",   "Bedroom",
+    "Kitchen",     "Corridor", "Ward",         "Dining Room",  "Laundry Room", "Waiting Room", "Reception"};
 
 struct Entry {
   std::vector<std::string> tokens;  // singular forms
@@ -65,7 +67,13 @@ constexpr RoomSyn kRoomSynonyms[] = {
     {"workspace", "Office", ""},        {"meeting room", "Meeting Room", ""}, {"conference room", "Meeting Room", ""},
     {"boardroom", "Meeting Room", ""},  {"board room", "Meeting Room", ""}, {"storage room", "Storage Room", ""},
     {"storage", "Storage Room", ""},    {"storeroom", "Storage Room", ""}, {"store room", "Storage Room", ""},
-    {"utility room", "Storage Room", ""}, {"pantry", "Storage Room", ""},  {"warehouse", "Storage Room", ""},
+    {"pantry", "Storage Room", ""},     {"warehouse", "Storage Room", ""},
+    {"dining room", "Dining Room", ""}, {"dining area", "Dining Room", ""}, {"dining hall", "Dining Room", ""},
+    {"dinette", "Dining Room", ""},     {"eating area", "Dining Room", ""}, {"laundry room", "Laundry Room", ""},
+    {"laundry", "Laundry Room", ""},    {"utility room", "Laundry Room", ""},
+    {"waiting room", "Waiting Room", ""}, {"waiting area", "Waiting Room", ""}, {"waiting lounge", "Waiting Room", ""},
+    {"reception", "Reception", ""},     {"reception area", "Reception", ""}, {"front desk", "Reception", ""},
+    {"lobby", "Reception", ""},         {"foyer", "Reception", ""},         {"entrance hall", "Reception", ""},
     {"restroom", "Toilet", "toilet"},   {"washroom", "Toilet", "toilet"},  {"lavatory", "Toilet", "toilet"},
     {"wc", "Toilet", "toilet"},         {"loo", "Toilet", "toilet"},       {"water closet", "Toilet", "toilet"},
     {"toilet room", "Toilet", "toilet"}, {"bathroom", "Bathroom", "toilet"}, {"shower room", "Bathroom", ""},

@@ -351,6 +351,41 @@ TEST(Grounding, FloorObjectWithoutPointsIsPlacedWhereItMeetsTheFloor) {
   EXPECT_NEAR(f.range, r.range, 1e-9);
 }
 
+// A cup on a counter (top at 0.85 m) 1.6 m ahead of a drone at 1.3 m: no
+// LiDAR return in its box, and the map ray reaches the wall 4 m on.
+// With the class's typical top height the box's upper edge places it; seen
+// from nearly level, the prior is not trusted (the ray stands).
+TEST(Grounding, AnObjectOfKnownHeightBelowTheRingsIsPlacedByItsTopEdge) {
+  const hal::Pose body{1.0, 2.8, 1.3, 0.0};
+  const auto cam = camera(0);
+  const Box3 cup{2.54, 2.66, 2.74, 2.86, 0.73, 0.85};
+  const auto box = image_box(cam, body, cup);
+  const auto plain = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{});
+  ASSERT_TRUE(plain.ok);
+  EXPECT_FALSE(plain.height_prior);
+  EXPECT_GT(dist(plain.position, 2.6, 2.8), 0.9) << "without the prior: where its lower edge meets the floor";
+  const auto r = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{}, 0.85);
+  ASSERT_TRUE(r.ok);
+  EXPECT_TRUE(r.ray_fallback);
+  EXPECT_TRUE(r.height_prior);
+  std::printf("height prior: (%.3f, %.3f) range %.2f (without: %.2f)\n", r.position.x, r.position.y, r.range, plain.range);
+  EXPECT_LT(dist(r.position, 2.6, 2.8), 0.1) << r.position.x << "," << r.position.y;
+  // 10 cm off in the assumed height moves it by little at this depression.
+  const auto off = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{}, 0.75);
+  EXPECT_TRUE(off.height_prior);
+  EXPECT_LT(dist(off.position, 2.6, 2.8), 0.3);
+  // Level with the camera's height band: no prior.
+  const hal::Pose level{1.0, 2.8, 0.5, 0.0};
+  const Box3 far_cup{3.4, 3.52, 2.74, 2.86, 0.73, 0.85};
+  const auto lbox = image_box(cam, level, far_cup);
+  const auto l = ground_box(lbox, cam, level, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{}, 0.85);
+  EXPECT_FALSE(l.height_prior);
+  // A prior placing it beyond where its lower edge meets the floor is not taken.
+  const auto low = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{}, 0.0);
+  EXPECT_FALSE(low.height_prior);
+  EXPECT_NEAR(low.range, plain.range, 1e-9);
+}
+
 TEST(Grounding, NeitherLidarNorMapGivesNotOk) {
   const hal::Pose body{1.0, 2.0, 0.0, 0.35};
   const auto cam = camera(0);

@@ -52,6 +52,26 @@ TEST(RoomRules, OfficeVersusMeetingRoom) {
   EXPECT_EQ(type_of(4, 4, {"table,2,2", "chair,1,1", "chair,3,1", "chair,2,3"}), "Meeting Room");
 }
 
+// Rooms a home or a hospital has beyond the paper's ten types: a mission may
+// ask for them ("check the laundry room"), so they must be told apart.
+TEST(RoomRules, DiningLaundryWaitingAndReception) {
+  EXPECT_EQ(type_of(4, 4, {"washing_machine,1,1", "cabinet,3,1"}), "Laundry Room");
+  EXPECT_EQ(type_of(4, 4, {"washer,1,1"}), "Laundry Room");
+  EXPECT_EQ(type_of(4, 4, {"toilet,1,1", "sink,2,1", "washing_machine,3,1"}), "Bathroom")
+      << "a washer beside a toilet is a bathroom's";
+  EXPECT_EQ(type_of(4, 4, {"cabinet,1,1", "crate,2,2", "crate,3,3"}), "Storage Room");
+  EXPECT_EQ(type_of(5, 4, {"table,2,2", "chair,1,2", "chair,3,2", "plant,0,0"}), "Dining Room");
+  EXPECT_EQ(type_of(6, 5, {"stove,1,1", "refrigerator,2,1", "sink,3,1", "table,2,3", "chair,1,3", "chair,3,3"}),
+            "Kitchen")
+      << "a kitchen's appliances outweigh its table and chairs";
+  EXPECT_EQ(type_of(5, 5, {"chair,1,1", "chair,2,1", "chair,3,1", "plant,4,4", "table,2,3"}), "Waiting Room");
+  EXPECT_EQ(type_of(5, 5, {"table,2,2", "chair,1,1", "chair,3,1", "chair,2,3", "whiteboard,0,2"}), "Meeting Room")
+      << "a whiteboard makes the group a meeting";
+  EXPECT_EQ(type_of(5, 5, {"desk,1,1", "plant,3,3", "chair,1,2"}), "Reception");
+  EXPECT_EQ(type_of(5, 5, {"desk,1,1", "chair,1,2", "bookshelf,0,3", "cabinet,4,0"}), "Office")
+      << "shelves to file and read make a desk an office";
+}
+
 TEST(RoomRules, DescriptionListsEveryObjectWithoutCoordinates) {
   auto r = classify_area({"7", 4, 4, {"toilet,1.25,2.5", "sink,3.75,0.5", "chair,1,1", "chair,2,2"}});
   EXPECT_EQ(r.id, "7");

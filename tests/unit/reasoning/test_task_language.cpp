@@ -61,7 +61,11 @@ TEST(Vocabulary, SynonymsMapToClassesAndRooms) {
                                                     {"carport", "Garage"},      {"garage", "Garage"},
                                                     {"conference room", "Meeting Room"}, {"hallway", "Corridor"},
                                                     {"ward", "Ward"},           {"storeroom", "Storage Room"},
-                                                    {"bedroom", "Bedroom"},     {"Kitchen", "Kitchen"}}) {
+                                                    {"bedroom", "Bedroom"},     {"Kitchen", "Kitchen"},
+                                                    {"laundry room", "Laundry Room"}, {"laundry", "Laundry Room"},
+                                                    {"dining room", "Dining Room"}, {"dining area", "Dining Room"},
+                                                    {"waiting area", "Waiting Room"}, {"lobby", "Reception"},
+                                                    {"reception", "Reception"}}) {
     auto type = room_type_of(p);
     ASSERT_TRUE(type.has_value()) << p;
     EXPECT_EQ(*type, t) << p;
@@ -90,6 +94,15 @@ TEST(ParseInstruction, TableOfInstructions) {
     ASSERT_EQ(s.targets.size(), 2u);
     EXPECT_EQ(s.targets[0].object_class, "tv");
     EXPECT_EQ(s.targets[1].room_type, "Kitchen");
+  }
+  {
+    // Seen in a generated home: the laundry room was not a word of ours, the
+    // mug was found and the mission ended with the room unchecked.
+    auto s = parse_instruction("Track down the mug and check the laundry room.");
+    ASSERT_EQ(s.targets.size(), 2u);
+    EXPECT_EQ(s.targets[0].object_class, "cup");
+    EXPECT_EQ(s.targets[1].kind, TargetKind::Room);
+    EXPECT_EQ(s.targets[1].room_type, "Laundry Room");
   }
   {
     auto s = parse_instruction("Search the ruins for victims");
