@@ -11,6 +11,7 @@ namespace {
 
 constexpr double kDefaultDt = 0.1;  // s, assumed for the first step
 constexpr double kMaxDt = 0.5;      // s, longer gaps are clipped
+constexpr double kNearestPursuitM = 0.1;  // the nearest pursuit point tried when the chord is blocked
 constexpr int kEscapeAfterBlockedSteps = 10;  // about 1 s of control steps
 
 double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
@@ -81,7 +82,22 @@ VelocityCommand BasePathFollower::step(const GridMap& map, const hal::Pose& pose
   // Way ahead: what the base covers while braking, plus a margin.
   const double brake = last_v_ * last_v_ / (2.0 * cfg_.max_accel);
   const double check = std::max(0.8, brake + cfg_.radius + 0.3);
-  if (way_blocked(map, p, target, check)) {
+  bool blocked = way_blocked(map, p, target, check);
+  // The route is clear but the straight line to the pursuit point cuts a
+  // corner (a base a few cm off a route that clears a door jamb by 3 cm, the
+  // route turning just past it): pursue a nearer point of the route, which
+  // brings the base back onto it (seen: a base at a doorway blocked for
+  // minutes, the pursuit chord grazing the jamb).
+  for (const double shorter : {0.5 * lookahead, 0.25 * lookahead, kNearestPursuitM}) {
+    if (!blocked) break;
+    if (route_.remaining() < shorter) continue;
+    const hal::Vec2 nearer = route_.at(route_.progress() + shorter);
+    if (!way_blocked(map, p, nearer, check)) {
+      blocked = false;
+      target = nearer;
+    }
+  }
+  if (blocked) {
     ++stats_.blocked_steps;
     ++blocked_streak_;
     cmd.blocked = true;

@@ -170,3 +170,41 @@ TEST(BaseFollower, LeavesAWallItStandsTooCloseTo) {
   g->set_path({{5.05, 4.80}, {5.05, 4.90}, {2.0, 4.90}});  // along the wall, closer to it
   for (int i = 0; i <= 20; ++i) EXPECT_TRUE(g->step(m, {5.05, 4.80, 0, M_PI / 2}, {}, 0.1 * i).blocked) << i;
 }
+
+// Through a doorway and at once sideways between the wall and a table (a
+// 0.9 m gap, a 0.35 m body on a route planned 0.38 m clear): a base a few cm
+// off that route sees the straight line to its pursuit point graze the jamb.
+// It pursues a nearer point of the route instead and gets through; before,
+// every step was blocked (seen in a generated home: a manipulator stood at a
+// doorway for minutes and its door job timed out).
+TEST(BaseFollower, ACornerJustPastADoorwayIsNotABlock) {
+  GridMap m = free_map();
+  for (int x = 0; x < 100; ++x)
+    if (x < 40 || x > 51) m.set({x, 50}, Cell::Occupied);  // wall y = 5.0-5.1, doorway x = 4.0-5.2
+  for (int y = 60; y <= 69; ++y)
+    for (int x = 33; x <= 50; ++x) m.set({x, y}, Cell::Occupied);  // a table x = 3.3-5.1, y = 6.0-7.0
+  AstarConfig ac;
+  ac.inflation_radius = 0.38;
+  Astar astar(ac);
+  const auto route = astar.plan(m, {4.6, 4.0}, {2.0, 5.55});
+  ASSERT_TRUE(route);
+  LocalPlannerConfig cfg;
+  cfg.radius = 0.35;
+  cfg.max_speed = 0.6;
+  cfg.max_accel = 1.0;
+  auto f = make_base_follower(cfg);
+  f->set_path(route->points);
+  Unicycle u;
+  u.pose = {4.42, 4.3, 0, M_PI / 2};  // off the route, towards the west jamb
+  bool done = false;
+  int blocked = 0;
+  for (int t = 0; t < 1200 && !done; ++t) {
+    const auto c = f->step(m, u.pose, u.velocity(), t * 0.05);
+    blocked += c.blocked;
+    done = c.done;
+    u.integrate(c.v, c.omega, 0.05);
+    ASSERT_NE(m.at_world(u.pose.x, u.pose.y), Cell::Occupied);
+  }
+  EXPECT_TRUE(done) << "stopped at " << u.pose.x << "," << u.pose.y << " after " << blocked << " blocked steps";
+  EXPECT_LT(blocked, 5);
+}
