@@ -108,7 +108,7 @@ void Agent::on_grounding(const Pending& p, const Json& reply) {
   }
   const double mount = hal_.lidar ? hal_.lidar->mount_height() : 0.0;
   auto g = ground_box(r.value->box, p.snap->cameras[p.camera], p.snap->pose, p.snap->scan, mount, mapper_->grid(),
-                      cfg_.grounding, typical_top_z(p.object));
+                      cfg_.grounding, GroundingHints{typical_top_z(p.object), &img});
   trace(cfg_.self.id, now_s(), "ground %s: box [%d %d %d %d] cam %d from (%.2f, %.2f) -> %s (%.2f, %.2f) range %.2f, %d points%s",
         p.object.c_str(), r.value->box.x_min, r.value->box.y_min, r.value->box.x_max, r.value->box.y_max, p.camera,
         p.snap->pose.x, p.snap->pose.y, g.ok ? "" : "FAILED", g.position.x, g.position.y, g.range, g.points,

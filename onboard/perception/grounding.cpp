@@ -9,6 +9,8 @@
 #include <limits>
 #include <vector>
 
+#include "hal/object_vocabulary.hpp"  // hal::Rgb
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/search/kdtree.h>
@@ -55,6 +57,54 @@ CameraPoint to_camera(const hal::CameraInfo& camera, const hal::Pose& body, doub
 }
 
 constexpr double kMinForward = 0.05;  // m: points closer to the image plane are not projected
+constexpr int kColourTolerance = 24;  // per channel: a pixel of the box's dominant colour
+
+// The object's colour in its box: a box is drawn tight around what it
+// shows, so the object reaches all four of its sides, while what stands in
+// front of it (a crate before a stretcher) or shows through a gap rarely
+// does. Of the colours (5 bits per channel) on every side of the box, the
+// one covering most of the box; the mean of its pixels. Nothing when no
+// colour is on every side or the image does not fit.
+int colour_bin(const uint8_t* p) { return (p[0] >> 3) << 10 | (p[1] >> 3) << 5 | (p[2] >> 3); }
+
+std::optional<hal::Rgb> object_colour(const hal::Image& img, const BoundingBox& box) {
+  if (img.empty()) return std::nullopt;
+  const int u0 = std::max(0, box.x_min), u1 = std::min(img.width, box.x_max);
+  const int v0 = std::max(0, box.y_min), v1 = std::min(img.height, box.y_max);
+  if (u1 - u0 < 2 || v1 - v0 < 2) return std::nullopt;
+  std::vector<uint8_t> sides(1 << 15, 0);  // bit k: seen on side k
+  std::vector<int> count(1 << 15, 0);
+  for (int v = v0; v < v1; ++v)
+    for (int u = u0; u < u1; ++u) {
+      const int bin = colour_bin(img.at(u, v));
+      ++count[static_cast<size_t>(bin)];
+      uint8_t bits = 0;
+      if (v <= v0 + 1) bits |= 1;
+      if (v >= v1 - 2) bits |= 2;
+      if (u <= u0 + 1) bits |= 4;
+      if (u >= u1 - 2) bits |= 8;
+      sides[static_cast<size_t>(bin)] |= bits;
+    }
+  int best = -1;
+  for (size_t b = 0; b < count.size(); ++b)
+    if (sides[b] == 15 && (best < 0 || count[b] > count[static_cast<size_t>(best)])) best = static_cast<int>(b);
+  if (best < 0) return std::nullopt;
+  long sum[3] = {0, 0, 0};
+  int n = 0;
+  for (int v = v0; v < v1; ++v)
+    for (int u = u0; u < u1; ++u) {
+      const uint8_t* p = img.at(u, v);
+      if (colour_bin(p) != best) continue;
+      for (int k = 0; k < 3; ++k) sum[k] += p[k];
+      ++n;
+    }
+  return hal::Rgb{static_cast<uint8_t>(sum[0] / n), static_cast<uint8_t>(sum[1] / n), static_cast<uint8_t>(sum[2] / n)};
+}
+
+bool near_colour(const uint8_t* p, hal::Rgb c) {
+  return std::abs(p[0] - c.r) <= kColourTolerance && std::abs(p[1] - c.g) <= kColourTolerance &&
+         std::abs(p[2] - c.b) <= kColourTolerance;
+}
 
 }  // namespace
 
@@ -120,7 +170,8 @@ PartialView partial_view(const BoundingBox& box, int image_width, int image_heig
 
 GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera, const hal::Pose& body,
                            const hal::LidarScan& scan, double lidar_mount_height, const GridMap& map,
-                           const GroundingConfig& cfg, std::optional<double> top_z) {
+                           const GroundingConfig& cfg, const GroundingHints& hints) {
+  const std::optional<double>& top_z = hints.top_z;
   GroundingResult r;
   if (box.width() <= 0 || box.height() <= 0 || camera.width <= 0 || camera.height <= 0 || camera.hfov <= 0)
     return r;
@@ -209,14 +260,31 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
       top_v[k] = v0;
       widest = std::max(widest, coverage[k]);
     }
+    // The share of each cluster's points that land on the object's colour.
+    std::vector<bool> colour_ok(clusters.size(), true);
+    const bool image_fits = hints.image && hints.image->width == camera.width && hints.image->height == camera.height;
+    if (const auto ref = image_fits ? object_colour(*hints.image, box) : std::nullopt) {
+      bool any = false;
+      for (size_t k = 0; k < clusters.size(); ++k) {
+        int match = 0;
+        for (int i : clusters[k].indices) {
+          const int u = std::clamp(static_cast<int>(cloud_u[static_cast<size_t>(i)]), 0, camera.width - 1);
+          const int v = std::clamp(static_cast<int>(cloud_v[static_cast<size_t>(i)]), 0, camera.height - 1);
+          match += near_colour(hints.image->at(u, v), *ref);
+        }
+        colour_ok[k] = match >= kColourMatchShare * static_cast<double>(clusters[k].indices.size());
+        any = any || colour_ok[k];
+      }
+      if (!any) colour_ok.assign(clusters.size(), true);
+    }
     const double bottom_band = box.y_max - std::max(kBottomBandMinPx, kBottomBandFraction * box.height());
     bool any_inside = false;
     for (size_t k = 0; k < clusters.size(); ++k)
-      if (coverage[k] >= cfg.min_relative_coverage * widest && top_v[k] < bottom_band) any_inside = true;
+      if (colour_ok[k] && coverage[k] >= cfg.min_relative_coverage * widest && top_v[k] < bottom_band) any_inside = true;
     double best_range = std::numeric_limits<double>::infinity();
     for (size_t k = 0; k < clusters.size(); ++k) {
       const auto& cl = clusters[k];
-      if (coverage[k] < cfg.min_relative_coverage * widest) continue;
+      if (!colour_ok[k] || coverage[k] < cfg.min_relative_coverage * widest) continue;
       if (any_inside && top_v[k] >= bottom_band) continue;
       const double range = cluster_range[k];
       if (range < best_range) {

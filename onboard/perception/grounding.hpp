@@ -52,14 +52,28 @@ constexpr double kFloorZ = 0.05;  // m
 // something in front. None when the box can be grounded.
 enum class PartialView { None, CutByImageSide, Sliver };
 PartialView partial_view(const BoundingBox& box, int image_width, int image_height);
-// `top_z`: the typical height of the object's top above the floor, where
-// its class is known (a cup on a counter, a clock on a wall). Used only
-// without a LiDAR cluster, when the box's top edge lies at least 0.2 rad
-// below the horizon: the range at which that edge meets top_z, when nearer
-// than the map ray and the floor bound (height_prior is then set).
+// What else is known about the box, where it is:
+// - top_z: the typical height of the object's top above the floor, where its
+//   class is known (a cup on a counter, a clock on a wall). Used only
+//   without a LiDAR cluster, when the box's top edge lies at least 0.2 rad
+//   below the horizon: the range at which that edge meets top_z, when nearer
+//   than the map ray and the floor bound (height_prior is then set).
+// - image: the camera image the box is in (of camera.width x camera.height).
+//   The object's colour is the one on all four sides of its box (a box is
+//   tight around what it shows) that covers most of it; a cluster whose
+//   points fall on pixels of other colours is something in front of it (a
+//   crate before a stretcher; a door jamb beside the drone, whose points
+//   land around the edge of the box). When some cluster's points match the
+//   colour (at least kColourMatchShare of them), only such clusters are
+//   considered; otherwise all are.
+struct GroundingHints {
+  std::optional<double> top_z;
+  const hal::Image* image = nullptr;
+};
+constexpr double kColourMatchShare = 0.8;
 GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera, const hal::Pose& body,
                            const hal::LidarScan& scan, double lidar_mount_height, const GridMap& map,
-                           const GroundingConfig& cfg, std::optional<double> top_z = std::nullopt);
+                           const GroundingConfig& cfg, const GroundingHints& hints = {});
 
 // The camera model (the simulator renders this way). Pinhole with
 //   cx = width / 2, cy = height / 2, fx = (width / 2) / tan(hfov / 2), fy = fx

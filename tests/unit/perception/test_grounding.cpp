@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "hal/object_vocabulary.hpp"
 #include "onboard/perception/grounding.hpp"
 
 using namespace dvlc;
@@ -185,6 +186,50 @@ TEST(Grounding, AnOccluderAtTheBoxEdgeIsNotTheObject) {
   EXPECT_LT(n.range, 2.3) << n.position.x << "," << n.position.y;
 }
 
+// A stretcher 4 m ahead with a crate standing before its middle (seen in a
+// generated hospital: the stretcher was grounded on what stood in front of
+// it). The box is the stretcher's; the crate's points, the nearest cluster,
+// fall on crate-coloured pixels, the stretcher's on its own colour, the one
+// on all four sides of the box. Without the image the nearest cluster wins.
+TEST(Grounding, AClusterOnAnotherColourThanTheBoxsObjectIsAnOccluder) {
+  const hal::Pose body{0.5, 2.0, 0.0, 0.0};
+  const auto cam = camera(0);
+  const Box3 stretcher{4.5, 4.9, 1.0, 3.0, 0.0, 0.9};
+  const Box3 crate{2.5, 2.9, 1.8, 2.2, 0.0, 0.4};
+  const auto scan = scan_scene(body, {kWall, stretcher, crate});
+  const auto box = image_box(cam, body, stretcher);
+  hal::Image img;
+  img.width = cam.width;
+  img.height = cam.height;
+  img.rgb.assign(static_cast<size_t>(img.width * img.height * 3), 120);  // grey wall and floor
+  auto paint = [&](const BoundingBox& b, hal::Rgb c) {
+    for (int v = std::max(0, b.y_min); v < std::min(img.height, b.y_max); ++v)
+      for (int u = std::max(0, b.x_min); u < std::min(img.width, b.x_max); ++u) {
+        uint8_t* p = img.at(u, v);
+        p[0] = c.r, p[1] = c.g, p[2] = c.b;
+      }
+  };
+  paint(box, {255, 200, 0});
+  const auto crate_box = image_box(cam, body, crate);
+  paint(crate_box, {170, 110, 0});
+  ASSERT_GT(crate_box.y_min, box.y_min) << "the crate is lower than the stretcher: not on every side";
+  const auto plain = ground_box(box, cam, body, scan, kLidarHeight, wall_map(), GroundingConfig{});
+  ASSERT_TRUE(plain.ok);
+  EXPECT_LT(plain.range, 2.6) << "the trap: the crate is the nearest cluster";
+  const auto r = ground_box(box, cam, body, scan, kLidarHeight, wall_map(), GroundingConfig{}, GroundingHints{{}, &img});
+  ASSERT_TRUE(r.ok);
+  EXPECT_FALSE(r.ray_fallback);
+  std::printf("colour hint: (%.2f, %.2f) range %.2f (nearest cluster: %.2f)\n", r.position.x, r.position.y, r.range,
+              plain.range);
+  EXPECT_LT(dist(r.position, 4.6, 2.0), 0.3) << r.position.x << "," << r.position.y;
+  // An image of another size is not used.
+  hal::Image small = img;
+  small.width = cam.width / 2;
+  EXPECT_NEAR(ground_box(box, cam, body, scan, kLidarHeight, wall_map(), GroundingConfig{}, GroundingHints{{}, &small})
+                  .range,
+              plain.range, 1e-9);
+}
+
 // A drone sees a bag on the floor 7.6 m ahead over the top of a chair 3.4 m
 // ahead: LiDAR returns of the chair's top edge fall along the bottom rows of
 // the bag's box, returns of the bag itself higher up inside it. The bag is
@@ -364,24 +409,24 @@ TEST(Grounding, AnObjectOfKnownHeightBelowTheRingsIsPlacedByItsTopEdge) {
   ASSERT_TRUE(plain.ok);
   EXPECT_FALSE(plain.height_prior);
   EXPECT_GT(dist(plain.position, 2.6, 2.8), 0.9) << "without the prior: where its lower edge meets the floor";
-  const auto r = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{}, 0.85);
+  const auto r = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{}, GroundingHints{0.85});
   ASSERT_TRUE(r.ok);
   EXPECT_TRUE(r.ray_fallback);
   EXPECT_TRUE(r.height_prior);
   std::printf("height prior: (%.3f, %.3f) range %.2f (without: %.2f)\n", r.position.x, r.position.y, r.range, plain.range);
   EXPECT_LT(dist(r.position, 2.6, 2.8), 0.1) << r.position.x << "," << r.position.y;
   // 10 cm off in the assumed height moves it by little at this depression.
-  const auto off = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{}, 0.75);
+  const auto off = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{}, GroundingHints{0.75});
   EXPECT_TRUE(off.height_prior);
   EXPECT_LT(dist(off.position, 2.6, 2.8), 0.3);
   // Level with the camera's height band: no prior.
   const hal::Pose level{1.0, 2.8, 0.5, 0.0};
   const Box3 far_cup{3.4, 3.52, 2.74, 2.86, 0.73, 0.85};
   const auto lbox = image_box(cam, level, far_cup);
-  const auto l = ground_box(lbox, cam, level, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{}, 0.85);
+  const auto l = ground_box(lbox, cam, level, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{}, GroundingHints{0.85});
   EXPECT_FALSE(l.height_prior);
   // A prior placing it beyond where its lower edge meets the floor is not taken.
-  const auto low = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{}, 0.0);
+  const auto low = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{}, GroundingHints{0.0});
   EXPECT_FALSE(low.height_prior);
   EXPECT_NEAR(low.range, plain.range, 1e-9);
 }
