@@ -87,6 +87,10 @@ std::string classify_objects(const std::vector<std::string>& classes, double wid
   std::vector<std::set<std::string>> compat;  // one set per indicative object
   int chairs = 0;
   bool table = false, computer = false, whiteboard = false, plant = false, desk = false, shelves = false;
+  // A washer beside a toilet or a bath is the bathroom's, not a laundry's.
+  const bool sanitary = std::any_of(classes.begin(), classes.end(), [](const auto& c) {
+    return c == "toilet" || c == "bathtub";
+  });
   for (const auto& c : classes) {
     chairs += c == "chair";
     table = table || c == "table";
@@ -99,6 +103,7 @@ std::string classify_objects(const std::vector<std::string>& classes, double wid
     if (ev.empty()) continue;
     std::set<std::string> s;
     for (const auto& [t, w] : ev) {
+      if (sanitary && t == "Laundry Room") continue;
       score[t] += w;
       s.insert(t);
     }

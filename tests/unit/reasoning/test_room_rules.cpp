@@ -59,6 +59,12 @@ TEST(RoomRules, DiningLaundryWaitingAndReception) {
   EXPECT_EQ(type_of(4, 4, {"washer,1,1"}), "Laundry Room");
   EXPECT_EQ(type_of(4, 4, {"toilet,1,1", "sink,2,1", "washing_machine,3,1"}), "Bathroom")
       << "a washer beside a toilet is a bathroom's";
+  // Seen in a generated home: a bathroom with a second washer seen through
+  // its door, and what the next rooms hold, was checked as the laundry room.
+  EXPECT_EQ(type_of(3.2, 3.6,
+                    {"washer,1,1", "bed,3,3", "washer,2,1", "sink,1,2", "toilet,1,3", "cabinet,3,1", "chair,2,3",
+                     "desk,3,2"}),
+            "Bathroom");
   EXPECT_EQ(type_of(4, 4, {"cabinet,1,1", "crate,2,2", "crate,3,3"}), "Storage Room");
   EXPECT_EQ(type_of(5, 4, {"table,2,2", "chair,1,2", "chair,3,2", "plant,0,0"}), "Dining Room");
   EXPECT_EQ(type_of(6, 5, {"stove,1,1", "refrigerator,2,1", "sink,3,1", "table,2,3", "chair,1,3", "chair,3,3"}),
