@@ -26,6 +26,9 @@ constexpr double kEntryToleranceM = 0.4;    // and is reached this closely
 // chairs, a crate) is lower. Above this height the points in a door's box are
 // the leaf's, not an occluder's.
 constexpr double kAboveFurnitureZ = 1.25;  // m, world
+// A report is corrected by a LiDAR fix from at most this share of its range,
+// when that moves it by more than this.
+constexpr double kRefineRangeRatio = 0.6, kRefineMinShiftM = 0.3;
 
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
@@ -131,6 +134,16 @@ void Agent::on_grounding(const Pending& p, const Json& reply) {
   }
   const bool needs_operation = r.value->action_type == 1;
   report_object(p.object, g.position, needs_operation);
+  // A target this robot reported from afar or by the map ray, now fixed by
+  // the LiDAR from much nearer: the report is corrected (seen: a survivor
+  // reported from 12.9 m, 1.01 m off, never reported again).
+  const FoundTarget fix{p.object, false, g.position, cfg_.self.id, g.range, g.ray_fallback};
+  if (history_.refine_found(fix, cfg_.same_target_distance, kRefineRangeRatio, kRefineMinShiftM)) {
+    trace(cfg_.self.id, now_s(), "refined %s to (%.2f, %.2f) from %.1f m", p.object.c_str(), g.position.x, g.position.y,
+          g.range);
+    link_.publish(DiscoveryMsg{found_statement(p.object, false, g.position), p.object, false, g.position});
+    emit(AgentEventKind::Discovery, p.object, g.position, false);
+  }
 }
 
 void Agent::report_object(const std::string& object, hal::Vec2 at, bool needs_operation) {

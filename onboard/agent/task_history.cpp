@@ -30,6 +30,26 @@ bool TaskHistory::add_found(const FoundTarget& f, double same_distance, const st
   return true;
 }
 
+bool TaskHistory::refine_found(const FoundTarget& fix, double same_distance, double ratio, double min_shift) {
+  for (auto& f : found_) {
+    if (f.target != fix.target || f.is_room != fix.is_room || f.by != fix.by) continue;
+    const double shift = std::hypot(f.position.x - fix.position.x, f.position.y - fix.position.y);
+    if (shift >= same_distance) continue;
+    if (f.fix_range <= 0) {
+      f.fix_range = fix.fix_range;
+      f.fix_ray = fix.fix_ray;
+      return false;
+    }
+    const bool better = !fix.fix_ray && fix.fix_range > 0 && (f.fix_ray || fix.fix_range <= ratio * f.fix_range);
+    if (!better || shift <= min_shift) return false;
+    f.position = fix.position;
+    f.fix_range = fix.fix_range;
+    f.fix_ray = false;
+    return true;
+  }
+  return false;
+}
+
 void TaskHistory::restore(const std::vector<HistoryEntry>& entries, const std::vector<FoundTarget>& found) {
   entries_.clear();
   found_ = found;

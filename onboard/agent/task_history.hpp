@@ -15,6 +15,8 @@ struct FoundTarget {
   bool is_room = false;
   hal::Vec2 position;
   int by = 0;
+  double fix_range = 0;  // m from the robot when it was grounded; 0: not known
+  bool fix_ray = false;  // grounded by the map ray (no LiDAR cluster)
 };
 
 class TaskHistory {
@@ -25,6 +27,12 @@ class TaskHistory {
   // `same_distance` (a repeated sighting).
   bool add_found(const FoundTarget& f, double same_distance, const std::string& statement);
   bool already_found(const std::string& target, hal::Vec2 p, double same_distance) const;
+  // A new fix of a target `fix.by` found (same target, within same_distance):
+  // a record without fix data takes the fix's range and kind and stays put;
+  // one with them moves to the fix when the fix is better: from the LiDAR
+  // where the record came from the map ray, or from at most `ratio` times
+  // the record's range, and more than `min_shift` away. True when moved.
+  bool refine_found(const FoundTarget& fix, double same_distance, double ratio, double min_shift);
   const std::vector<FoundTarget>& found() const { return found_; }
   std::vector<HistoryEntry> entries() const { return {entries_.begin(), entries_.end()}; }
   size_t size() const { return entries_.size(); }

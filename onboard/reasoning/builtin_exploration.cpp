@@ -19,7 +19,7 @@ constexpr double kInvisibleCost = 1e6;
 constexpr double kTeammatePenalty = 5000, kTeammatePenaltyFew = 400;
 constexpr double kSemanticBonus = 150;
 constexpr double kCrowdRadius = 80, kTeammateCrowd = 120, kTargetCrowd = 80;
-constexpr int kRingInner = minimap::kCandidateHalfSize + 3, kRingOuter = minimap::kCandidateHalfSize + 18;
+constexpr int kRingInner = minimap::kCandidateHalfSize + 3, kRingOuter = kUnknownRingPx;
 
 double unknown_fraction(const hal::Image& img, int u, int v) {
   int total = 0, white = 0;

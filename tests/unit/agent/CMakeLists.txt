@@ -28,3 +28,9 @@ dvlc_test(NAME test_doorway_view
   DEPS dvlc_onboard_agent
   LABELS unit
   TIMEOUT 30)
+# The found-target records: repeated sightings, and a far fix corrected by a near one.
+dvlc_test(NAME test_task_history
+  SOURCES test_task_history.cpp
+  DEPS dvlc_onboard_agent
+  LABELS unit
+  TIMEOUT 30)

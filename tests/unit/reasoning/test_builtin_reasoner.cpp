@@ -72,7 +72,11 @@ TEST(BuiltinExploration, TeammateIdOnlyWhenNothingElse) {
 }
 
 TEST(BuiltinExploration, PrefersExpansionIntoUnknownAndTaskRooms) {
+  // Room A widened so that both squares' rings (kUnknownRingPx) lie in
+  // explored space: distance alone decides.
+  static_assert(kUnknownRingPx <= 120, "the squares' rings must fit in the widened room");
   Minimap t;
+  test::fill(t.img, 20, 150, 380, 300, mm::kExplored);
   t.cross(200, 225, mm::kSelf);
   t.square(4, 140, 225);
   t.square(5, 260, 225);
@@ -82,6 +86,7 @@ TEST(BuiltinExploration, PrefersExpansionIntoUnknownAndTaskRooms) {
   EXPECT_EQ(builtin_exploration(tie).explore_area_id, 4) << "a tie goes to the smaller id";
 
   Minimap m;
+  test::fill(m.img, 20, 150, 380, 300, mm::kExplored);
   m.cross(200, 225, mm::kSelf);
   m.square(4, 140, 225);  // 60 px west
   m.square(5, 250, 225);  // 50 px east: nearer
