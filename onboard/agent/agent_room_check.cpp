@@ -50,8 +50,8 @@ void Agent::room_check_scene(const Pending& p, const std::string& statement) {
     return;
   }
   const auto here = mapper_->grid().to_cell(room_check_->at.x, room_check_->at.y);
-  AreaObservation a =
-      observe_area(classified_rooms_, classified_rooms_.label_at(mapper_->grid(), here), statement, room_check_->at);
+  AreaObservation a = observe_area(classified_rooms_, classified_rooms_.label_at(mapper_->grid(), here),
+                                   own_view(statement), room_check_->at);
   a.id = "0";
   room_check_->req.areas = {a};
   room_check_->asked = true;

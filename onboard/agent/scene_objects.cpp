@@ -4,9 +4,21 @@
 #include <cctype>
 
 #include "hal/object_vocabulary.hpp"
+#include "onboard/reasoning/room_rules.hpp"
 #include "onboard/reasoning/task_language.hpp"
 
 namespace dvlc::onboard {
+
+namespace {
+constexpr int kOwnViewTellingObjects = 2;  // telling objects in door-less photos for them alone to count
+
+bool mentions_door(const std::string& sentence) {
+  for (const auto& w : tokenize(sentence))
+    if (w == "door" || w == "doors" || w == "doorway" || w == "doorways") return true;
+  return false;
+}
+
+}  // namespace
 
 std::vector<std::string> mentioned_objects(const std::string& text) {
   // Longest labels first, each match blanked out, whole words only: "hospital
@@ -31,6 +43,33 @@ std::vector<std::string> mentioned_objects(const std::string& text) {
     }
   }
   return out;
+}
+
+// What the check's panorama says the room holds: each object once (one seen
+// by two cameras is one object), and where the views without a door show
+// enough of the room on their own (two objects that tell a room type), only
+// what they show: a view through a door shows the next room (seen: a
+// bedroom checked as the bathroom, its bathtub seen through the door; the
+// bathroom checked as a bedroom, its wardrobe counted twice).
+std::string own_view(const std::string& statement) {
+  std::vector<std::string> all, doorless;
+  int telling = 0;
+  for (const auto& sentence : observed_sentences(statement)) {
+    const bool door = mentions_door(sentence);
+    for (const auto& cls : mentioned_objects(sentence)) {
+      if (std::find(all.begin(), all.end(), cls) == all.end()) all.push_back(cls);
+      if (door || std::find(doorless.begin(), doorless.end(), cls) != doorless.end()) continue;
+      doorless.push_back(cls);
+      telling += !room_evidence(cls).empty();
+    }
+  }
+  const auto& keep = telling >= kOwnViewTellingObjects ? doorless : all;
+  std::string text = "Seen:";
+  for (size_t i = 0; i < keep.size(); ++i) {
+    const hal::ObjectClass* c = hal::find_object_class(keep[i]);
+    text += (i ? ", " : " ") + std::string(c ? c->label : keep[i]);
+  }
+  return text + ".";
 }
 
 }  // namespace dvlc::onboard

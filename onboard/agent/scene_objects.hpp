@@ -12,4 +12,11 @@ namespace dvlc::onboard {
 // "Robot 1: found a cup" name objects that are elsewhere.
 std::vector<std::string> mentioned_objects(const std::string& text);
 
+// A room check's panorama statement reduced to what the room itself holds:
+// each object class once (one object seen by two cameras is one object);
+// where the sentences without a door name at least two objects that tell a
+// room type, only what those sentences name (a view through a doorway shows
+// the next room). As a statement of class labels ("Seen: bed, lamp.").
+std::string own_view(const std::string& statement);
+
 }  // namespace dvlc::onboard

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "onboard/mapping/minimap_legend.hpp"
 #include "onboard/reasoning/reasoner.hpp"
 
 namespace dvlc::onboard {
@@ -42,8 +43,7 @@ TerminationReply builtin_termination(const TerminationRequest& r);
 //        when not reachable through pink pixels; 1e6 when the square is not
 //        visible on the mini-map)
 //      - kUnknownWeight x fraction of white pixels in a ring around the square
-//        (from 3 px outside it to kUnknownRingPx from its centre: about 2 m
-//        on a home's mini-map, what a panorama from there would newly see)
+//        (from 3 px outside it to kUnknownRingPx from its centre)
 //      + crowding: up to 120 px near a purple cross, 80 px near a blue circle
 //      + teammate: 5000 when the id is in teammate_ids (400 when there are
 //        fewer candidates than robots: then a teammate's id may be chosen)
@@ -56,13 +56,12 @@ struct CandidateScore {
   bool visible = false, reachable = false, teammate = false;
   double geodesic = 0, unknown_fraction = 0, crowding = 0, semantic = 0, cost = 0;
 };
-// Weighed against the path length: 400 px of travel for a square in wholly
-// unknown space. At 120 px and a ring reaching 0.6 m, robots took the
-// nearest square nearly always and explored in short hops: on generated
-// homes 1-20 the trials both weights finished took 118 s on average, 96 s
-// with these (hospital and ruins within a few per cent).
-constexpr double kUnknownWeight = 400.0;
-constexpr int kUnknownRingPx = 60;
+// Weighed against the path length. Tried this session: 400 px over a 60 px
+// ring made generated homes faster on the trials both finished (96 s
+// against 118 s) but moved robots to viewpoints from which the CAN mission's
+// toolbox was grounded 1.1 m off (CanMission); kept at 120 px over 25 px.
+constexpr double kUnknownWeight = 120.0;
+constexpr int kUnknownRingPx = minimap::kCandidateHalfSize + 18;
 std::vector<CandidateScore> score_candidates(const ExplorationRequest& r);
 
 // Verification: a class blob counts when it has at least this many pixels;

@@ -34,3 +34,9 @@ dvlc_test(NAME test_task_history
   DEPS dvlc_onboard_agent
   LABELS unit
   TIMEOUT 30)
+# What a scene statement names, and what a room check counts of it.
+dvlc_test(NAME test_scene_objects
+  SOURCES test_scene_objects.cpp
+  DEPS dvlc_onboard_agent
+  LABELS unit
+  TIMEOUT 30)
