@@ -20,7 +20,6 @@ namespace dvlc::onboard {
 
 namespace {
 constexpr double kMinFloorElevation = 0.05;  // rad below the horizon for a floor range
-constexpr double kBeyondFloorSlackM = 0.5, kBeyondFloorShare = 0.15;  // a cluster this far past the floor point is behind
 constexpr double kMinPriorDepression = 0.2;  // rad below the horizon for a range from a typical height
 // The box's bottom band (rows), where a cluster is taken for an occluder or a
 // support when another shows above it: this share of the box, at least this
@@ -278,18 +277,6 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
       }
       if (!any) colour_ok.assign(clusters.size(), true);
     }
-    // Where the box's lowest row meets the floor: the object stands no
-    // farther (it rests on the floor or on something, or hangs above it), so
-    // a cluster well beyond is what shows behind it (seen: a toolbox on the
-    // floor too small for the LiDAR's returns, grounded on the wall 1.5 m
-    // behind it).
-    double behind = std::numeric_limits<double>::infinity();
-    if (const double low = pixel_elevation(camera, box.y_max - 0.5); low < -kMinFloorElevation) {
-      const double floor_at = camera_z / std::tan(-low);
-      behind = floor_at + std::max(kBeyondFloorSlackM, kBeyondFloorShare * floor_at);
-    }
-    for (size_t k = 0; k < clusters.size(); ++k)
-      if (cluster_range[k] > behind) colour_ok[k] = false;
     const double bottom_band = box.y_max - std::max(kBottomBandMinPx, kBottomBandFraction * box.height());
     bool any_inside = false;
     for (size_t k = 0; k < clusters.size(); ++k)

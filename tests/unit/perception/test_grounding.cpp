@@ -431,23 +431,6 @@ TEST(Grounding, AnObjectOfKnownHeightBelowTheRingsIsPlacedByItsTopEdge) {
   EXPECT_NEAR(low.range, plain.range, 1e-9);
 }
 
-// A toolbox on the floor 3.5 m ahead, too small for the LiDAR's rings to
-// return from, and the wall 1.5 m behind it in its box: the wall's cluster
-// lies beyond where the box's lowest row meets the floor, so it is not the
-// object; the floor point is.
-TEST(Grounding, AClusterBeyondTheBoxsFloorPointIsBehindTheObject) {
-  const hal::Pose body{1.5, 2.8, 0.0, 0.0};
-  const auto cam = camera(0);
-  const Box3 toolbox{3.4, 3.75, 2.5, 3.1, 0.0, 0.25};
-  const auto box = image_box(cam, body, toolbox);
-  const auto wall_only = scan_scene(body, {kWall});  // the toolbox returns nothing
-  const auto r = ground_box(box, cam, body, wall_only, kLidarHeight, wall_map(), GroundingConfig{});
-  ASSERT_TRUE(r.ok);
-  std::printf("behind the object: range %.2f, ray fallback %d\n", r.range, r.ray_fallback);
-  EXPECT_TRUE(r.ray_fallback) << "the wall's cluster at 3.5 m is not the object";
-  EXPECT_LT(dist(r.position, 3.4, 2.8), 0.35) << r.position.x << "," << r.position.y;
-}
-
 TEST(Grounding, NeitherLidarNorMapGivesNotOk) {
   const hal::Pose body{1.0, 2.0, 0.0, 0.35};
   const auto cam = camera(0);
