@@ -83,18 +83,22 @@ VelocityCommand BasePathFollower::step(const GridMap& map, const hal::Pose& pose
   const double brake = last_v_ * last_v_ / (2.0 * cfg_.max_accel);
   const double check = std::max(0.8, brake + cfg_.radius + 0.3);
   bool blocked = way_blocked(map, p, target, check);
+  bool nearer_pursuit = false;
   // The route is clear but the straight line to the pursuit point cuts a
   // corner (a base a few cm off a route that clears a door jamb by 3 cm, the
   // route turning just past it): pursue a nearer point of the route, which
   // brings the base back onto it (seen: a base at a doorway blocked for
   // minutes, the pursuit chord grazing the jamb).
+  // Only once blocked for a while, as for the escape radius below: a block
+  // that a replan clears at once is left to the replan.
   for (const double shorter : {0.5 * lookahead, 0.25 * lookahead, kNearestPursuitM}) {
-    if (!blocked) break;
+    if (!blocked || blocked_streak_ < kEscapeAfterBlockedSteps) break;
     if (route_.remaining() < shorter) continue;
     const hal::Vec2 nearer = route_.at(route_.progress() + shorter);
     if (!way_blocked(map, p, nearer, check)) {
       blocked = false;
       target = nearer;
+      nearer_pursuit = true;
     }
   }
   if (blocked) {
@@ -106,7 +110,7 @@ VelocityCommand BasePathFollower::step(const GridMap& map, const hal::Pose& pose
     return cmd;
   }
 
-  blocked_streak_ = 0;
+  if (!nearer_pursuit) blocked_streak_ = 0;  // still on the nearer point: the streak stands
   const double err = wrap_angle(std::atan2(target.y - p.y, target.x - p.x) - pose.yaw);
   double v = 0, omega = 0;
   if (std::abs(err) > kTurnInPlaceAngle) {

@@ -174,7 +174,7 @@ TEST(BaseFollower, LeavesAWallItStandsTooCloseTo) {
 // Through a doorway and at once sideways between the wall and a table (a
 // 0.9 m gap, a 0.35 m body on a route planned 0.38 m clear): a base a few cm
 // off that route sees the straight line to its pursuit point graze the jamb.
-// It pursues a nearer point of the route instead and gets through; before,
+// Blocked for about a second, it pursues a nearer point of the route and gets through; before,
 // every step was blocked (seen in a generated home: a manipulator stood at a
 // doorway for minutes and its door job timed out).
 TEST(BaseFollower, ACornerJustPastADoorwayIsNotABlock) {
@@ -206,5 +206,5 @@ TEST(BaseFollower, ACornerJustPastADoorwayIsNotABlock) {
     ASSERT_NE(m.at_world(u.pose.x, u.pose.y), Cell::Occupied);
   }
   EXPECT_TRUE(done) << "stopped at " << u.pose.x << "," << u.pose.y << " after " << blocked << " blocked steps";
-  EXPECT_LT(blocked, 5);
+  EXPECT_LT(blocked, 40) << "blocked about a second at a time (kEscapeAfterBlockedSteps), then on the nearer point";
 }
