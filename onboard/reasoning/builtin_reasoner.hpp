@@ -56,10 +56,11 @@ struct CandidateScore {
   bool visible = false, reachable = false, teammate = false;
   double geodesic = 0, unknown_fraction = 0, crowding = 0, semantic = 0, cost = 0;
 };
-// Weighed against the path length. Tried this session: 400 px over a 60 px
-// ring made generated homes faster on the trials both finished (96 s
-// against 118 s) but moved robots to viewpoints from which the CAN mission's
-// toolbox was grounded 1.1 m off (CanMission); kept at 120 px over 25 px.
+// Weighed against the path length. 400 px over a 60 px ring was tried: on
+// generated homes 1-20 the trials both settings finished took 96 s on
+// average against 118 s, hospital and ruins within a few per cent; it was
+// taken back over a CAN-mission failure later traced to another change, and
+// is worth trying again on several seeds per building.
 constexpr double kUnknownWeight = 120.0;
 constexpr int kUnknownRingPx = minimap::kCandidateHalfSize + 18;
 std::vector<CandidateScore> score_candidates(const ExplorationRequest& r);
