@@ -436,7 +436,11 @@ void Agent::on_reply(const Pending& p, const ReasonerReply& r) {
 void Agent::record_discovery(const std::string& target, bool is_room, hal::Vec2 p) {
   const std::string st = found_statement(target, is_room, p);
   if (!history_.add_found({target, is_room, p, cfg_.self.id}, cfg_.same_target_distance, st)) return;
-  link_.publish(DiscoveryMsg{st, target, is_room, p});
+  announce_discovery(target, is_room, p);
+}
+
+void Agent::announce_discovery(const std::string& target, bool is_room, hal::Vec2 p) {
+  link_.publish(DiscoveryMsg{found_statement(target, is_room, p), target, is_room, p});
   emit(AgentEventKind::Discovery, target, p, is_room);
 }
 

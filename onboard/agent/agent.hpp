@@ -133,6 +133,8 @@ class Agent {
   Ticket submit(ReasonerRequest req, Pending p);
   bool in_flight(const std::string& purpose) const;
   void record_discovery(const std::string& target, bool is_room, hal::Vec2 p);
+  // Tells the team and the event sink that `target` is at `p` (a new find or a corrected one).
+  void announce_discovery(const std::string& target, bool is_room, hal::Vec2 p);
   // agent_allocation.cpp
   void allocation_tick();
   void on_allocation_reply(const Pending& p, const Json& reply);

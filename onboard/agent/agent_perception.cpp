@@ -141,8 +141,7 @@ void Agent::on_grounding(const Pending& p, const Json& reply) {
   if (history_.refine_found(fix, cfg_.same_target_distance, kRefineRangeRatio, kRefineMinShiftM)) {
     trace(cfg_.self.id, now_s(), "refined %s to (%.2f, %.2f) from %.1f m", p.object.c_str(), g.position.x, g.position.y,
           g.range);
-    link_.publish(DiscoveryMsg{found_statement(p.object, false, g.position), p.object, false, g.position});
-    emit(AgentEventKind::Discovery, p.object, g.position, false);
+    announce_discovery(p.object, false, g.position);
   }
 }
 
