@@ -7,16 +7,22 @@ target_compile_definitions(test_dvlcd_process PRIVATE DVLCD_BINARY="$<TARGET_FIL
 target_include_directories(test_dvlcd_process PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_dvlcd_process dvlcd)
 
-# dvlcd --check-config on every shipped example, and on a broken file.
-file(GLOB _robot_configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/robots/*.yaml)
-foreach(_cfg ${_robot_configs})
+# dvlcd --check-config on every YAML shipped in config/ (robot files, the team
+# file, the scenarios), and on broken ones of each kind.
+file(GLOB_RECURSE _configs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/*.yaml)
+foreach(_cfg ${_configs})
   get_filename_component(_n ${_cfg} NAME_WE)
   add_test(NAME dvlcd_check_config_${_n} COMMAND dvlcd --check-config ${_cfg})
   set_tests_properties(dvlcd_check_config_${_n} PROPERTIES LABELS unit)
 endforeach()
 add_test(NAME dvlcd_check_config_broken
   COMMAND sh -c "$<TARGET_FILE:dvlcd> --check-config ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_robot.yaml > broken.out; rc=$?; cat broken.out; [ $rc -eq 1 ] && grep -q 'broken_robot.yaml:[0-9]*: can.arm.nodes\\[2\\]: node id 12' broken.out")
-set_tests_properties(dvlcd_check_config_broken PROPERTIES LABELS unit)
+add_test(NAME dvlcd_check_config_broken_team
+  COMMAND sh -c "$<TARGET_FILE:dvlcd> --check-config ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_team.yaml > broken_team.out; rc=$?; cat broken_team.out; [ $rc -eq 1 ] && grep -q 'broken_team.yaml:9: robots\\[1\\].id: duplicate' broken_team.out && grep -q 'broken_team.yaml:13: robots\\[1\\].max_speed' broken_team.out")
+add_test(NAME dvlcd_check_config_broken_scenario
+  COMMAND sh -c "$<TARGET_FILE:dvlcd> --check-config ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_scenario.yaml > broken_scenario.out; rc=$?; cat broken_scenario.out; [ $rc -eq 1 ] && grep -q 'broken_scenario.yaml:10: objects\\[0\\].position: .*outside' broken_scenario.out && grep -q 'broken_scenario.yaml:16: mission.success.found: unknown key' broken_scenario.out")
+set_tests_properties(dvlcd_check_config_broken dvlcd_check_config_broken_team dvlcd_check_config_broken_scenario
+  PROPERTIES LABELS unit)
 
 # make install into a temporary DESTDIR, and systemd-analyze verify on the units.
 add_test(NAME install_layout COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_install_layout.sh ${PROJECT_BINARY_DIR})
