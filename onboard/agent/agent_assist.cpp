@@ -520,14 +520,19 @@ void Agent::requests_tick() {
       auto it = team_.find(d.helper);
       helper_lost = it == team_.end() || it->second.lost;
     }
-    if (t - d.requested_s <= kRequestRetryS) continue;
+    // A lost helper's job is released at once (a capable teammate may take
+    // it now); otherwise the request is repeated every kRequestRetryS.
+    if (!helper_lost && t - d.requested_s <= kRequestRetryS) continue;
     const bool unanswered = d.state == DoorState::Requested;
     const bool failed = helper_lost || d.state == DoorState::Seen;
     if (unanswered || (failed && d.attempts < kMaxRequestAttempts)) {
       if (failed) ++d.attempts;
+      if (helper_lost)
+        history_.add(cfg_.self.id, "released the door job of lost robot " + std::to_string(d.helper) + ", asking again");
       d.requested_s = t;
       d.state = DoorState::Requested;
       link_.publish(AssistRequestMsg{d.request_id, "closed door", d.position, d.approach, "open_door", -1});
+      if (failed) emit(AgentEventKind::AssistRequest, helper_lost ? "open_door (helper lost)" : "open_door (again)", d.position);
     }
   }
 }

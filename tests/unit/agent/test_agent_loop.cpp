@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -127,6 +128,9 @@ struct MissionRun {
   int explore_checked = 0, explore_redirected = 0;
   std::map<int, hal::Vec2> last_goal;  // robot -> its latest decided goal
   std::map<int, std::vector<std::pair<double, hal::Vec2>>> track;  // robot -> (t, position)
+  // When set and true for (robot, t), that robot's agent is not ticked: it
+  // neither sees nor says anything (a hung or killed daemon); its body holds.
+  std::function<bool(int, double)> silenced;
 
   bool all_done() const {
     return std::all_of(agents.begin(), agents.end(), [](const auto& a) { return a->done(); });
@@ -204,6 +208,10 @@ struct MissionRun {
     while (world->time_s() < kBudgetS && !all_done()) {
       for (int i = 0; i < 5; ++i) world->step();
       for (size_t i = 0; i < agents.size(); ++i) {
+        if (silenced && silenced(static_cast<int>(i), world->time_s())) {
+          agents[i]->halt();
+          continue;
+        }
         agents[i]->tick();
         const auto p = robots[i]->body().pose();
         track[static_cast<int>(i)].push_back({world->time_s(), {p.x, p.y}});
@@ -421,4 +429,35 @@ TEST(AgentLoop, ScriptedRepliesDriveExploreExecuteRequestAcceptTerminate) {
     SCOPED_TRACE("terminate");
     check_termination(r);
   }
+}
+
+// The manipulator goes silent right after it accepted the door job (a killed
+// daemon), and comes back 20 s later. The drone that asked must notice and put
+// the job up again as soon as the helper counts as lost (teammate_silence_s),
+// not only at its periodic re-request; the mission still ends with the door
+// opened.
+TEST(AgentLoop, ADoorJobOfALostHelperIsAskedForAgainAtOnce) {
+  MissionRun r;
+  r.build();
+  if (HasFatalFailure()) return;
+  double accepted_at = -1;
+  r.silenced = [&](int robot, double t) {
+    if (accepted_at < 0) {
+      const auto acc = r.find(AgentEventKind::AssistAccept, 2, "open_door");
+      if (!acc.empty()) accepted_at = t_of(acc[0]);
+    }
+    return robot == 2 && accepted_at >= 0 && t > accepted_at && t < accepted_at + 20.0;
+  };
+  r.run();
+  ASSERT_GE(accepted_at, 0) << "the manipulator never accepted\n" << r.timeline();
+  const auto lost = r.find(AgentEventKind::TeammateLost, -1, "robot 2");
+  ASSERT_FALSE(lost.empty()) << r.timeline();
+  const auto again = r.find(AgentEventKind::AssistRequest, -1, "open_door (helper lost)");
+  ASSERT_FALSE(again.empty()) << "the lost helper's job was not put up again\n" << r.timeline();
+  EXPECT_LT(again[0]->robot, 2);
+  const double silence = onboard::AgentConfig{}.teammate_silence_s;
+  EXPECT_LT(t_of(again[0]) - accepted_at, silence + 1.5) << r.timeline();
+  EXPECT_FALSE(r.find(AgentEventKind::DoorOpened, 2).empty()) << "door never opened after the helper came back\n"
+                                                            << r.timeline();
+  EXPECT_TRUE(r.all_done()) << r.timeline();
 }
