@@ -332,17 +332,24 @@ void Agent::handle(const Envelope& e) {
       e.body);
 }
 
+void Agent::mark_lost(int id, Teammate& m) {
+  if (m.lost) return;
+  m.lost = true;  // its goal is ignored while lost, its door job released; used again when heard again
+  history_.add(cfg_.self.id, "lost contact with robot " + std::to_string(id));
+  emit(AgentEventKind::TeammateLost, "robot " + std::to_string(id), {m.pose.x, m.pose.y});
+}
+
+void Agent::teammate_lost(int id) {
+  if (auto it = team_.find(id); it != team_.end() && id != cfg_.self.id) mark_lost(id, it->second);
+}
+
 void Agent::broadcast_periodic() {
   const double t = now_s();
   // Checked every tick, so a silent teammate is presumed lost right at
   // teammate_silence_s, or later on a link that loses much of its state
   // (LinkLossEstimator: false alarms stay rare at 50 % loss).
   for (auto& [id, m] : team_)
-    if (m.heard_s >= 0 && t - m.heard_s > m.state_link.silence_s() && !m.lost) {
-      m.lost = true;  // its goal is ignored while lost, and used again if it is heard again
-      history_.add(cfg_.self.id, "lost contact with robot " + std::to_string(id));
-      emit(AgentEventKind::TeammateLost, "robot " + std::to_string(id), {m.pose.x, m.pose.y});
-    }
+    if (m.heard_s >= 0 && t - m.heard_s > m.state_link.silence_s()) mark_lost(id, m);
   if (t - last_state_s_ < cfg_.state_period_s) return;
   last_state_s_ = t;
   RobotStateMsg s;

@@ -62,6 +62,14 @@ class Agent {
   void halt();
 
   bool done() const { return phase_ == Phase::Done; }
+  // The team link says a teammate is gone (its liveliness lapsed, or it left):
+  // presumed lost now rather than after teammate_silence_s of silence. Its
+  // claimed goal is ignored and a door job it had accepted is put up again.
+  void teammate_lost(int id);
+  // Own clock (s) at which this robot took up the mission; nothing before.
+  std::optional<double> mission_started_s() const {
+    return allocation_started_s_ >= 0 ? std::optional<double>(allocation_started_s_) : std::nullopt;
+  }
   int steps() const { return steps_; }
   AgentStatus status() const;
   const GridMap& map() const { return mapper_->grid(); }
@@ -88,6 +96,7 @@ class Agent {
     bool lost = false;
     LinkLossEstimator state_link;  // how lossy its state link is: the silence that means lost
   };
+  void mark_lost(int id, Teammate& m);
   struct Snapshot {
     hal::Pose pose;
     hal::LidarScan scan;

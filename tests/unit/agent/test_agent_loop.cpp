@@ -461,3 +461,34 @@ TEST(AgentLoop, ADoorJobOfALostHelperIsAskedForAgainAtOnce) {
                                                             << r.timeline();
   EXPECT_TRUE(r.all_done()) << r.timeline();
 }
+
+// The same, but the team link reports the helper gone (DDS liveliness lapsed,
+// as dvlcd forwards it): the job is put up again at once, before any silence
+// timer could have run out.
+TEST(AgentLoop, ATeammateReportedLostByTheLinkReleasesItsDoorJobAtOnce) {
+  MissionRun r;
+  r.build();
+  if (HasFatalFailure()) return;
+  double accepted_at = -1;
+  bool told = false;
+  r.silenced = [&](int robot, double t) {
+    if (accepted_at < 0) {
+      const auto acc = r.find(AgentEventKind::AssistAccept, 2, "open_door");
+      if (!acc.empty()) accepted_at = t_of(acc[0]);
+    }
+    const bool silent = accepted_at >= 0 && t > accepted_at && t < accepted_at + 20.0;
+    // 0.3 s in, once its last messages (0.05 s bus latency) have arrived:
+    // the link's liveliness lease lapses only after the writer fell silent.
+    if (silent && !told && t > accepted_at + 0.3) {
+      told = true;
+      for (int i = 0; i < 2; ++i) r.agents[i]->teammate_lost(2);
+    }
+    return robot == 2 && silent;
+  };
+  r.run();
+  ASSERT_GE(accepted_at, 0) << r.timeline();
+  const auto again = r.find(AgentEventKind::AssistRequest, -1, "open_door (helper lost)");
+  ASSERT_FALSE(again.empty()) << r.timeline();
+  EXPECT_LT(t_of(again[0]) - accepted_at, 0.8) << r.timeline();
+  EXPECT_TRUE(r.all_done()) << r.timeline();
+}
