@@ -299,7 +299,7 @@ void Agent::pick_tick() {
             motion_.go_to(mapper_->grid(), pose_, job_->approach, 0.35);
             return;
           }
-          hal_.base->command(kCreepSpeed, 0);  // edge closer; a contact stops the body
+          motion_.creep(pose_, kCreepSpeed);  // edge closer; a contact stops the body
           return;
         }
         hal_.base->stop();

@@ -95,19 +95,31 @@ void MotionController::stop() {
   if (status_ == MotionStatus::Moving) status_ = MotionStatus::Idle;
 }
 
+void MotionController::creep(const hal::Pose& pose, double v) {
+  VelocityCommand c;
+  c.v = v;
+  command(c, pose);
+}
+
+// Every motion command goes out here: the limits of the robot's YAML
+// (limits.max_speed, max_yaw_rate -> cfg_.local) and its geofence hold below
+// every planner and decision.
 void MotionController::command(const VelocityCommand& c, const hal::Pose& pose) {
+  const double vmax = cfg_.local.max_speed;
   if (hal_.flight) {
     double vx = c.vx * speed_factor_, vy = c.vy * speed_factor_;
+    if (const double n = std::hypot(vx, vy); n > vmax) vx *= vmax / n, vy *= vmax / n;
     // The geofence holds below every planner: never fly out of it.
     const double lookahead = 0.5;
     if (!cfg_.geofence.contains({pose.x + vx * lookahead, pose.y + vy * lookahead})) vx = vy = 0;
     hal_.flight->command(vx, vy, 0.0, 0.0);
     commanded_ = {vx, vy};
   } else if (hal_.base) {
-    double v = c.v * speed_factor_;
+    double v = std::clamp(c.v * speed_factor_, -vmax, vmax);
+    const double omega = std::clamp(c.omega * speed_factor_, -cfg_.local.max_yaw_rate, cfg_.local.max_yaw_rate);
     const hal::Vec2 ahead{pose.x + std::cos(pose.yaw) * v * 0.5, pose.y + std::sin(pose.yaw) * v * 0.5};
     if (!cfg_.geofence.contains(ahead)) v = 0;
-    hal_.base->command(v, c.omega * speed_factor_);
+    hal_.base->command(v, omega);
     commanded_ = {v * std::cos(pose.yaw), v * std::sin(pose.yaw)};
   }
 }

@@ -30,6 +30,10 @@ class MotionController {
   void stop();
   // One control step.
   MotionStatus update(const GridMap& map, const hal::Pose& pose, double t_s);
+  // Straight ahead at v (ground base, m/s) for one step, no route: edging up
+  // to something within reach. The same geofence and speed limits as every
+  // planned command.
+  void creep(const hal::Pose& pose, double v);
   // Turns the body in place towards a bearing (ground base); true when facing.
   bool face(const hal::Pose& pose, double yaw, double tolerance = 0.08);
   // Scales every motion command (1 = as planned, 0 = hold where it is, e.g.
