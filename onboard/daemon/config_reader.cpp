@@ -58,12 +58,16 @@ void ConfigReader::error_at(int line, const std::string& field, const std::strin
   errors_.push_back(file_ + ":" + std::to_string(line) + ": " + field + ": " + msg);
 }
 
+// A key that is not in the file at all has no line of its own: it is reported
+// at line 1, the top of the file it should be added to.
+static int line_or_top(const YAML::Node& at) { return std::max(1, ConfigReader::line_of(at)); }
+
 void ConfigReader::error(const YAML::Node& at, const std::string& field, const std::string& msg) {
-  error_at(line_of(at), field, msg);
+  error_at(line_or_top(at), field, msg);
 }
 
 void ConfigReader::note(const YAML::Node& at, const std::string& field, const std::string& msg) {
-  notes_.push_back(file_ + ":" + std::to_string(line_of(at)) + ": " + field + ": " + msg);
+  notes_.push_back(file_ + ":" + std::to_string(line_or_top(at)) + ": " + field + ": " + msg);
 }
 
 bool ConfigReader::expect_map(const YAML::Node& n, const std::string& path) {

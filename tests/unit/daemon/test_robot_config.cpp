@@ -128,6 +128,17 @@ TEST(RobotConfig, MissingRequiredKeys) {
   find_error(r, "hal: missing (required): one of sim, hardware");
 }
 
+// A section that is not in the file at all is reported at line 1 (there is
+// no line of its own), never at line 0.
+TEST(RobotConfig, MissingSectionsAreReportedAtTheTopOfTheFile) {
+  std::string text = sim_drone();
+  text.replace(text.find("hal: sim"), 8, "hal: hardware");
+  const auto r = parse(text);
+  const auto e = find_error(r, "sensors: missing");
+  EXPECT_EQ(line_of(e), 1) << e;
+  for (const auto& err : r.errors) EXPECT_EQ(err.find(".yaml:0:"), std::string::npos) << err;
+}
+
 TEST(RobotConfig, NodeIdsClashingOnABus) {
   std::string can = kManipulatorCan;
   can.replace(can.find("[11,"), 4, "[2, ");  // arm joint 0 takes the right wheel's node
