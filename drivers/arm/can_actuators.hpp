@@ -26,10 +26,16 @@ class CanActuators {
     std::unique_ptr<CanActuators> actuators;  // null on failure
     SetupStatus status;
   };
-  // Opens the bus and starts configuring every drive (asynchronously).
-  static Opened open(const canopen::CanConfig& cfg, const hal::Clock& clock);
+  // Opens the bus and starts configuring every drive (asynchronously). With
+  // enable_when_configured false the drives are configured and report, but
+  // stay disabled until enable() (a daemon's inactive state).
+  static Opened open(const canopen::CanConfig& cfg, const hal::Clock& clock, bool enable_when_configured = true);
   // Same on a bus the caller owns (it must outlive this object).
-  CanActuators(hal::CanBus& bus, const canopen::CanConfig& cfg, const hal::Clock& clock);
+  CanActuators(hal::CanBus& bus, const canopen::CanConfig& cfg, const hal::Clock& clock,
+               bool enable_when_configured = true);
+
+  // Enables every drive (at once, or as soon as it is configured).
+  void enable();
 
   void poll(hal::Time now);
   void poll() { poll(clock_.now()); }

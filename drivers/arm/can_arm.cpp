@@ -15,8 +15,12 @@ CanArm::CanArm(canopen::CanopenMaster& master, const canopen::ArmConfig& cfg) : 
   }
 }
 
-void CanArm::configure(hal::Time now) {
-  for (auto* d : drives_) d->configure(now);
+void CanArm::configure(hal::Time now, bool enable_when_configured) {
+  for (auto* d : drives_) d->configure(now, enable_when_configured);
+}
+
+void CanArm::enable(hal::Time now) {
+  for (auto* d : drives_) d->enable(now);
 }
 
 void CanArm::update(hal::Time /*now*/) {}

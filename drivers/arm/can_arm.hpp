@@ -25,7 +25,8 @@ class CanArm final : public hal::Arm {
  public:
   CanArm(canopen::CanopenMaster& master, const canopen::ArmConfig& cfg);
 
-  void configure(hal::Time now);
+  void configure(hal::Time now, bool enable_when_configured = true);
+  void enable(hal::Time now);  // every joint drive (held ones, or after a quick stop)
   void update(hal::Time now);
 
   bool command_joints(const hal::JointVector& q) override;

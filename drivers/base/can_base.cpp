@@ -18,9 +18,16 @@ Twist base_forward_kinematics(const canopen::BaseConfig& c, const WheelSpeeds& w
 CanBase::CanBase(canopen::CanopenMaster& master, const canopen::BaseConfig& cfg)
     : master_(master), cfg_(cfg), left_(master.add_drive(cfg.left)), right_(master.add_drive(cfg.right)) {}
 
-void CanBase::configure(hal::Time now) {
-  left_.configure(now);
-  right_.configure(now);
+void CanBase::configure(hal::Time now, bool enable_when_configured) {
+  left_.configure(now, enable_when_configured);
+  right_.configure(now, enable_when_configured);
+}
+
+void CanBase::enable(hal::Time now) {
+  for (auto* d : {&left_, &right_}) {
+    ++stats_.enables;
+    d->enable(now);
+  }
 }
 
 void CanBase::update(hal::Time now) {

@@ -43,7 +43,9 @@ class CanBase final : public hal::Base {
   CanBase(canopen::CanopenMaster& master, const canopen::BaseConfig& cfg);
 
   // Configures both drives over SDO and enables them (asynchronously).
-  void configure(hal::Time now);
+  void configure(hal::Time now, bool enable_when_configured = true);
+  // Enables both drives (held ones, or after a quick stop).
+  void enable(hal::Time now);
   // Odometry integration; call after every master.poll().
   void update(hal::Time now);
 

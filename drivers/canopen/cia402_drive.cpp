@@ -34,8 +34,9 @@ Cia402Drive::Cia402Drive(const DriveConfig& cfg, uint8_t master_node, hal::CanBu
   tpdo_map_ = {{cia402::kStatusword, 0, 16}, {pos ? cia402::kPositionActual : cia402::kVelocityActual, 0, 32}};
 }
 
-void Cia402Drive::configure(hal::Time now) {
+void Cia402Drive::configure(hal::Time now, bool enable_when_configured) {
   const uint8_t n = cfg_.node;
+  enable_when_configured_ = enable_when_configured;
   phase_ = DrivePhase::Configuring;
   phase_since_ = now;
   fault_text_.clear();
@@ -100,7 +101,11 @@ void Cia402Drive::enable(hal::Time now) {
     configure(now);
     return;
   }
-  if (phase_ == DrivePhase::Configuring || phase_ == DrivePhase::Enabled || phase_ == DrivePhase::Enabling) return;
+  if (phase_ == DrivePhase::Configuring) {
+    enable_when_configured_ = true;  // held drives: enabled as soon as configured
+    return;
+  }
+  if (phase_ == DrivePhase::Enabled || phase_ == DrivePhase::Enabling) return;
   phase_ = DrivePhase::Enabling;
   phase_since_ = now;
   fault_text_.clear();
@@ -176,7 +181,7 @@ void Cia402Drive::handle_heartbeat(NmtState s, hal::Time now) {
   if (retry_on_heartbeat_ && phase_ == DrivePhase::Fault) {
     retry_on_heartbeat_ = false;
     ++stats_.config_retries;
-    configure(now);
+    configure(now, enable_when_configured_);  // a held drive stays held
     return;
   }
   if (s == NmtState::BootUp && (phase_ == DrivePhase::Enabled || phase_ == DrivePhase::Enabling))
@@ -238,7 +243,7 @@ void Cia402Drive::poll(hal::Time now) {
   if (phase_ == DrivePhase::Configuring && config_pending_ == 0 && !config_failed_) {
     bus_.send(encode_nmt(NmtCommand::Start, cfg_.node), send_deadline_);
     nmt_started_ = true;
-    phase_ = DrivePhase::Enabling;
+    phase_ = enable_when_configured_ ? DrivePhase::Enabling : DrivePhase::QuickStopped;
     phase_since_ = now;
     rpdo_sent_once_ = false;
     if (cfg_.mode == cia402::Mode::ProfilePosition) commanded_counts_ = 0;

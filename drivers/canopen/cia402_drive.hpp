@@ -34,8 +34,11 @@ class Cia402Drive {
  public:
   Cia402Drive(const DriveConfig& cfg, uint8_t master_node, hal::CanBus& bus, SdoClient& sdo, hal::Duration send_deadline);
 
-  // Starts the SDO configuration and NMT start; enable follows automatically.
-  void configure(hal::Time now);
+  // Starts the SDO configuration and NMT start; enable follows automatically,
+  // unless enable_when_configured is false: then the configured drive reports
+  // (TPDOs) but holds disabled (quick-stop controlword, phase QuickStopped)
+  // until enable() (a daemon's drives stay disabled until it is active).
+  void configure(hal::Time now, bool enable_when_configured = true);
   // Leave quick stop or fault (fault reset) and return to operation-enabled.
   void enable(hal::Time now);
   // Quick stop: the drive decelerates at its quick-stop ramp and holds.
@@ -80,6 +83,7 @@ class Cia402Drive {
   PdoMapping rpdo_map_, tpdo_map_;
 
   DrivePhase phase_ = DrivePhase::Idle;
+  bool enable_when_configured_ = true;
   std::string fault_text_;
   int config_pending_ = 0;
   bool config_failed_ = false;

@@ -58,3 +58,64 @@ TEST(CanActuators, OpenFailsWithTheBusMessage) {
   cfg.base.reset();
   EXPECT_NE(CanActuators::open(cfg, clock).status.message.find("neither"), std::string::npos);
 }
+
+// A daemon's inactive state: configured drives report (the master hears their
+// TPDOs) but stay disabled, and a command cannot move them; enable() (the
+// daemon's activate) brings them to operation enabled.
+TEST(CanActuators, HeldDisabledUntilEnabled) {
+  hal::ManualClock clock;
+  canopen::CanConfig cfg;
+  cfg.bus_uri = "memory:actuators_held";
+  cfg.base = canopen::BaseConfig::defaults();
+  cfg.arm = canopen::ArmConfig::defaults();
+  auto sim = sim::SimCanDrives::open(cfg, clock);
+  ASSERT_TRUE(sim.drives) << sim.status.message;
+  auto act = CanActuators::open(cfg, clock, /*enable_when_configured=*/false);
+  ASSERT_TRUE(act.actuators) << act.status.message;
+  auto step = [&](int n) {
+    for (int i = 0; i < n; ++i) {
+      clock.advance(5ms);
+      sim.drives->step(5ms);
+      act.actuators->poll();
+    }
+  };
+  step(400);  // 2 s: configuration long done
+  CanBase& base = *act.actuators->base();
+  CanArm& arm = *act.actuators->arm();
+  EXPECT_GT(act.actuators->master().stats().frames_in, 100u) << "the drives report while held";
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_FALSE(sim.drives->wheel(i)->state() == cia402::State::OperationEnabled) << "wheel " << i << " enabled before enable()";
+    EXPECT_EQ(sim.drives->wheel(i)->output_velocity(), 0.0);
+  }
+  for (int j = 0; j < 6; ++j) EXPECT_FALSE(sim.drives->joint(j)->state() == cia402::State::OperationEnabled) << "joint " << j;
+  EXPECT_NE(base.state(), hal::ActuatorState::Moving);
+  EXPECT_NE(arm.state(), hal::ActuatorState::Moving);
+
+  act.actuators->enable();
+  step(200);
+  for (int i = 0; i < 2; ++i) EXPECT_TRUE(sim.drives->wheel(i)->state() == cia402::State::OperationEnabled) << act.actuators->status();
+  for (int j = 0; j < 6; ++j) EXPECT_TRUE(sim.drives->joint(j)->state() == cia402::State::OperationEnabled) << "joint " << j;
+  base.command(0.25, 0);
+  step(200);
+  EXPECT_NEAR(sim.drives->wheel(0)->output_velocity(), 2.5, 1e-3);
+}
+
+// enable() while the drives are still being configured: they go on to
+// operation enabled once configured, rather than staying held.
+TEST(CanActuators, EnableDuringConfigurationTakesEffectOnceConfigured) {
+  hal::ManualClock clock;
+  canopen::CanConfig cfg;
+  cfg.bus_uri = "memory:actuators_early_enable";
+  cfg.base = canopen::BaseConfig::defaults();
+  auto sim = sim::SimCanDrives::open(cfg, clock);
+  ASSERT_TRUE(sim.drives) << sim.status.message;
+  auto act = CanActuators::open(cfg, clock, /*enable_when_configured=*/false);
+  ASSERT_TRUE(act.actuators);
+  act.actuators->enable();  // nothing configured yet
+  for (int i = 0; i < 400; ++i) {
+    clock.advance(5ms);
+    sim.drives->step(5ms);
+    act.actuators->poll();
+  }
+  for (int i = 0; i < 2; ++i) EXPECT_TRUE(sim.drives->wheel(i)->state() == cia402::State::OperationEnabled) << act.actuators->status();
+}
