@@ -28,8 +28,9 @@ const std::vector<std::string> kTeamKeys{"file", "dds_domain", "cyclonedds_confi
 const std::vector<std::string> kSimKeys{"dds_domain", "world_timeout_s", "actuators"};
 const std::vector<std::string> kReasonerKeys{"backend",          "base_url",    "model",      "api_key_file",
                                              "connect_timeout_ms", "total_timeout_ms", "max_retries",
-                                             "max_concurrency",  "bbox_format", "structured_output",
-                                             "temperature",      "max_tokens",  "replay_file", "latency_s"};
+                                             "max_concurrency",  "bbox_format", "image_format",
+                                             "structured_output", "temperature", "max_tokens",  "replay_file",
+                                             "latency_s"};
 const std::vector<std::string> kSensorKeys{"lidar", "cameras", "odometry"};
 const std::vector<std::string> kLidarKeys{"driver", "bind", "port", "min_range", "max_range", "mount_height"};
 const std::vector<std::string> kCameraKeys{"name", "device", "url", "yaw_offset_deg", "hfov_deg", "width", "height",
@@ -225,6 +226,8 @@ struct Parser {
     std::string bf;
     if (r.get_enum(n, "bbox_format", "reasoner", bf, {"pixels", "pixels_resized", "norm1000"}))
       s.bbox_format = *bbox_format_from_name(bf);
+    std::string imf;
+    if (r.get_enum(n, "image_format", "reasoner", imf, {"png", "jpeg"})) s.image_format = *image_format_from_name(imf);
     r.get_bool(n, "structured_output", "reasoner", s.structured_output);
     r.get_double(n, "temperature", "reasoner", s.temperature, Range::closed(0, 2));
     r.get_int(n, "max_tokens", "reasoner", s.max_tokens, Range::closed(16, 32768));
@@ -261,6 +264,10 @@ struct Parser {
         s.lidar.driver = d == "vlp16" ? LidarDriver::Vlp16 : LidarDriver::Sim;
         if (hardware() && s.lidar.driver == LidarDriver::Sim)
           r.error(l["driver"], "sensors.lidar.driver", "sim needs hal: sim; on hardware use vlp16");
+        if (!hardware() && s.lidar.driver == LidarDriver::Vlp16)
+          r.error(l["driver"], "sensors.lidar.driver",
+                  "vlp16 needs hal: hardware; with hal: sim the sweeps come from dvlc-world (driver: sim), and the "
+                  "simulated VLP-16 packet path is `dvlc run --lidar vlp16`");
       }
       bind_address(l, "sensors.lidar", s.lidar.bind);
       r.get_int(l, "port", "sensors.lidar", s.lidar.port, kPort);
@@ -277,6 +284,8 @@ struct Parser {
         s.odometry.source = src == "udp" ? OdometrySource::Udp : OdometrySource::Sim;
         if (hardware() && s.odometry.source == OdometrySource::Sim)
           r.error(o["source"], "sensors.odometry.source", "sim needs hal: sim; on hardware use udp (the odometry process)");
+        if (!hardware() && s.odometry.source == OdometrySource::Udp)
+          r.error(o["source"], "sensors.odometry.source", "udp needs hal: hardware; with hal: sim the pose comes from dvlc-world (source: sim)");
       }
       bind_address(o, "sensors.odometry", s.odometry.bind);
       r.get_int(o, "port", "sensors.odometry", s.odometry.port, kPort);

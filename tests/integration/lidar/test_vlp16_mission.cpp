@@ -137,11 +137,7 @@ TEST(Vlp16Mission, HomeSucceedsOverTheVlp16Path) {
   o.pictures = false;
   o.progress = false;
   o.lidar = "vlp16";
-  // The manipulator's Base/Arm straight on the body: over CAN (the default
-  // since cfbb60f) seed 1 over the VLP-16 path now opens the garage door (the
-  // door is put on the mapped wall line), but a drone then reports "Garage"
-  // from the corridor, outside the room (missed_target): left open.
-  o.direct_actuators = true;
+  // The manipulator's base and arm over CAN (the default), as in every mission.
   o.budget_s = 400.0;  // success at ~111 s of sim time; bounds a failing run
   const Report r = run_mission(o);
   ASSERT_TRUE(r.contains("lidar_vlp16")) << brief(r);
@@ -157,5 +153,6 @@ TEST(Vlp16Mission, HomeSucceedsOverTheVlp16Path) {
     EXPECT_EQ(c["bad_packets"], 0) << id;
     EXPECT_GT(c["points_out"].get<uint64_t>(), 1000u * c["sweeps_out"].get<uint64_t>()) << id;
   }
+  EXPECT_EQ(r["actuators"], "can") << brief(r);
   EXPECT_TRUE(r["success"].get<bool>()) << brief(r);
 }

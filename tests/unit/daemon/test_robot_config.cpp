@@ -139,6 +139,14 @@ TEST(RobotConfig, MissingSectionsAreReportedAtTheTopOfTheFile) {
   for (const auto& err : r.errors) EXPECT_EQ(err.find(".yaml:0:"), std::string::npos) << err;
 }
 
+// hal: sim takes sensor data from dvlc-world: a hardware driver there would be
+// silently unused, so it is an error.
+TEST(RobotConfig, HardwareSensorDriversNeedHalHardware) {
+  const auto r = parse(sim_drone("sensors:\n  lidar: {driver: vlp16}\n  odometry: {source: udp}\n"));
+  EXPECT_NE(find_error(r, "sensors.lidar.driver").find("vlp16 needs hal: hardware"), std::string::npos);
+  EXPECT_NE(find_error(r, "sensors.odometry.source").find("udp needs hal: hardware"), std::string::npos);
+}
+
 TEST(RobotConfig, NodeIdsClashingOnABus) {
   std::string can = kManipulatorCan;
   can.replace(can.find("[11,"), 4, "[2, ");  // arm joint 0 takes the right wheel's node
