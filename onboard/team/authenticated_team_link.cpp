@@ -70,8 +70,11 @@ void AuthenticatedTeamLink::publish(const TeamMessage& msg) {
   }
   TeamMessage sealed = seal(msg);
   ++auth_.sealed;
-  bytes_by_kind_[message_kind(msg)] += encoded_size(sealed);
+  // What the inner link counted for it: its wire size there (a DDS sample:
+  // typed fields plus header and MAC; in memory: the encoded SealedMsg).
+  const uint64_t before = inner_.stats().bytes_sent;
   inner_.publish(sealed);
+  bytes_by_kind_[message_kind(msg)] += inner_.stats().bytes_sent - before;
 }
 
 AuthVerdict AuthenticatedTeamLink::check(const Envelope& in, Envelope* out) {

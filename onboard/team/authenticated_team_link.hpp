@@ -14,6 +14,10 @@
 //                 and message kind
 //   stale         timestamp older than `max_age` (or further ahead than it)
 // A rejected message is counted and dropped: it never reaches the agent.
+// Over DdsTeamLink a SealedMsg travels as its inner message's typed IDL fields
+// plus the envelope's header and MAC; the receiving link rebuilds the
+// envelope byte for byte (onboard/team/dds_team_link.hpp), so these checks
+// see exactly what the sender sealed.
 //
 // Sequence numbers: seq = max(previous + 1, clock in microseconds), so they
 // keep growing across a restart of the sender. Replay state is kept per
@@ -79,7 +83,8 @@ class AuthenticatedTeamLink final : public TeamLink {
   void publish(const TeamMessage& msg) override;
   std::optional<Envelope> receive() override;
   // The inner link's stats; `received` counts accepted messages, `rejected`
-  // adds the auth rejections, bytes_sent_by_kind is by inner message kind.
+  // adds the auth rejections, bytes_sent_by_kind is the inner link's bytes
+  // by inner message kind.
   const LinkStats& stats() const override;
 
   // The verdict on one envelope as the inner link delivered it; when Accepted,

@@ -11,8 +11,7 @@
 #include <random>
 #include <sstream>
 
-#include "dvlc_team.h"
-#include "onboard/team/team_codec.hpp"
+#include "onboard/team/dds_message_mapping.hpp"
 
 namespace dvlc::onboard {
 
@@ -52,6 +51,12 @@ std::string dds_error(const std::string& what, dds_return_t rc) {
 }
 
 }  // namespace
+
+uint32_t sample_wire_size(const TeamMessage& m) {
+  OutgoingSample s;
+  if (!to_sample(m, {}, s).empty()) return 0;
+  return serialized_size(s.topic(), s.data());
+}
 
 const char* to_string(TeammateEvent::Kind k) {
   switch (k) {
@@ -113,7 +118,8 @@ bool DdsTeamLink::setup(std::string* error) {
   const dds_duration_t lease = cfg_.liveliness_lease.count();
   for (size_t i = 0; i < kTeamTopicCount; ++i) {
     const TeamTopicSpec& q = team_topics()[i];
-    topics_[i] = dds_create_topic(participant_, &dvlc_team_Packet_desc, q.name, nullptr, nullptr);
+    topics_[i] = dds_create_topic(participant_, &topic_descriptor(static_cast<TeamTopic>(i)), q.name, nullptr,
+                                  nullptr);
     if (topics_[i] < 0) return fail(dds_error(std::string("dds_create_topic ") + q.name, topics_[i]));
     dds_qos_t* qos = dds_create_qos();
     if (q.reliable)
@@ -140,22 +146,21 @@ bool DdsTeamLink::setup(std::string* error) {
     if (writers_[i] < 0) return fail(dds_error(std::string("dds_create_writer ") + q.name, writers_[i]));
     if (readers_[i] < 0) return fail(dds_error(std::string("dds_create_reader ") + q.name, readers_[i]));
   }
-  // Presence payload: this incarnation's id, so that a robot restarted before
+  // Presence: this incarnation's id, so that a robot restarted before
   // its old writers expired is still reported as Joined again.
   std::random_device rd;
   incarnation_ = (static_cast<uint64_t>(rd()) << 32) ^ rd() ^ static_cast<uint64_t>(clock_.now().count()) ^
                  static_cast<uint64_t>(getpid());
-  std::vector<uint8_t> inc(8);
-  for (int b = 0; b < 8; ++b) inc[static_cast<size_t>(b)] = static_cast<uint8_t>(incarnation_ >> (8 * b));
-  write_packet(TeamTopic::Presence, kPresenceKind, inc, "presence");
+  OutgoingSample presence;
+  presence_sample({clock_.now().count(), ++seq_, cfg_.self_id}, incarnation_, presence);
+  write_sample(TeamTopic::Presence, presence.data(), "presence");
   return true;
 }
 
 DdsTeamLink::~DdsTeamLink() {
   if (writers_[idx(TeamTopic::Presence)] > 0) {
-    dvlc_team_Packet p{};
+    dvlc_team_PresenceSample p{};
     p.sender = cfg_.self_id;
-    p.kind = kPresenceKind;
     dds_dispose(writers_[idx(TeamTopic::Presence)], &p);  // teammates see Left, not Lost
   }
   if (participant_ > 0) dds_delete(participant_);
@@ -170,24 +175,15 @@ DdsTeamLink::~DdsTeamLink() {
   }
 }
 
-void DdsTeamLink::write_packet(TeamTopic t, uint8_t kind, const std::vector<uint8_t>& payload,
-                               const char* kind_name) {
-  dvlc_team_Packet p{};
-  p.sender = cfg_.self_id;
-  p.kind = kind;
-  p.sent_ns = clock_.now().count();
-  p.seq = ++seq_;
-  p.payload._maximum = p.payload._length = static_cast<uint32_t>(payload.size());
-  p.payload._buffer = const_cast<uint8_t*>(payload.data());
-  p.payload._release = false;
-  const dds_return_t rc = dds_write(writers_[idx(t)], &p);
+void DdsTeamLink::write_sample(TeamTopic t, const void* sample, const char* kind_name) {
+  const dds_return_t rc = dds_write(writers_[idx(t)], sample);
   if (rc < 0) {
     ++stats_.dropped;
     ++dds_stats_.write_errors;
     dds_stats_.last_error = dds_error(std::string("dds_write ") + topic_name(t), rc);
     return;
   }
-  const uint64_t bytes = packet_wire_size(payload.size());
+  const uint64_t bytes = serialized_size(t, sample);
   auto& c = dds_stats_.by_topic[idx(t)];
   ++c.samples_sent;
   c.bytes_sent += bytes;
@@ -198,7 +194,15 @@ void DdsTeamLink::write_packet(TeamTopic t, uint8_t kind, const std::vector<uint
 }
 
 void DdsTeamLink::publish(const TeamMessage& msg) {
-  write_packet(topic_of(msg), static_cast<uint8_t>(msg.index()), encode_message(msg), message_kind(msg));
+  OutgoingSample s;
+  const std::string err = to_sample(msg, {clock_.now().count(), ++seq_, cfg_.self_id}, s);
+  if (!err.empty()) {  // over a limit, or a sealed message that would not arrive intact: not sent
+    ++stats_.dropped;
+    ++dds_stats_.write_errors;
+    dds_stats_.last_error = std::string(message_kind(msg)) + " not sent: " + err;
+    return;
+  }
+  write_sample(s.topic(), s.data(), message_kind(msg));
 }
 
 void DdsTeamLink::take_topic(TeamTopic t) {
@@ -213,9 +217,9 @@ void DdsTeamLink::take_topic(TeamTopic t) {
   }
   const hal::Time now = clock_.now();
   for (dds_return_t i = 0; i < n; ++i) {
-    const auto* p = static_cast<const dvlc_team_Packet*>(samples[i]);
+    const SampleHeader h = sample_header(t, samples[i]);
     const dds_sample_info_t& info = infos[i];
-    const int sender = p->sender;
+    const int sender = h.sender;
     if (sender == cfg_.self_id) {
       ++dds_stats_.own_samples;
       continue;
@@ -228,10 +232,7 @@ void DdsTeamLink::take_topic(TeamTopic t) {
       continue;
     }
     if (t == TeamTopic::Presence) {
-      uint64_t inc = 0;
-      if (info.valid_data)
-        for (uint32_t b = 0; b < std::min<uint32_t>(8, p->payload._length); ++b)
-          inc |= static_cast<uint64_t>(p->payload._buffer[b]) << (8 * b);
+      const uint64_t inc = info.valid_data ? presence_incarnation(samples[i]) : 0;
       if (info.valid_data || info.instance_state == DDS_IST_ALIVE) {
         const bool restarted = info.valid_data && incarnations_.count(sender) && incarnations_[sender] != inc;
         if (info.valid_data) incarnations_[sender] = inc;
@@ -249,13 +250,13 @@ void DdsTeamLink::take_topic(TeamTopic t) {
       if (info.valid_data) {
         auto& c = dds_stats_.by_topic[idx(t)];
         ++c.samples_received;
-        c.bytes_received += packet_wire_size(p->payload._length);
+        c.bytes_received += serialized_size(t, samples[i]);
         dds_stats_.last_heard[sender] = now;
       }
       continue;
     }
     if (!info.valid_data) continue;  // instance state change only; presence tracks health
-    const uint32_t wire = packet_wire_size(p->payload._length);
+    const uint32_t wire = serialized_size(t, samples[i]);
     auto& c = dds_stats_.by_topic[idx(t)];
     ++c.samples_received;
     c.bytes_received += wire;
@@ -264,17 +265,15 @@ void DdsTeamLink::take_topic(TeamTopic t) {
     dds_stats_.last_heard[sender] = now;
     stats_.bytes_received += wire;
     std::string err;
-    std::vector<uint8_t> bytes(p->payload._buffer, p->payload._buffer + p->payload._length);
-    auto msg = decode_message(bytes, &err);
-    if (!msg || msg->index() != p->kind || topic_of(*msg) != t) {
+    auto msg = from_sample(t, samples[i], &err);
+    if (!msg) {
       ++stats_.rejected;
       ++dds_stats_.decode_errors;
-      dds_stats_.last_error = std::string("robot ") + std::to_string(sender) + " on " + topic_name(t) + ": " +
-                              (msg ? "kind does not match the topic" : err);
+      dds_stats_.last_error = "robot " + std::to_string(sender) + " on " + err;
       continue;
     }
     ++stats_.received;
-    inbox_.push_back(Envelope{sender, p->seq, hal::Time(p->sent_ns), wire, std::move(*msg)});
+    inbox_.push_back(Envelope{sender, h.seq, hal::Time(h.sent_ns), wire, std::move(*msg)});
   }
   if (n > 0) dds_return_loan(rd, samples.data(), n);
 }

@@ -1,10 +1,21 @@
 #pragma once
 // The team link over Cyclone DDS (C API), one participant per robot.
 //
-// Every message family has a topic of its own; all carry the IDL type
-// dvlc::team::Packet (onboard/team/idl/dvlc_team.idl): {sender (key), kind,
-// sent_ns, seq, payload = encode_message() bytes}. One instance per sender,
-// so history depths below are per robot.
+// Every message family has a topic of its own, each with a sample type of
+// its own (onboard/team/idl/dvlc_team.idl, C by idlc): a header {sent_ns,
+// seq, sender (key), auth} and the topic's message as typed IDL fields (a
+// union by message kind where the topic carries several). One instance per
+// sender, so history depths below are per robot. The conversion is
+// onboard/team/dds_message_mapping.hpp; a sample that breaks its limits (a
+// string or sequence too long, a kind not of its topic, a bad zlib stream) is
+// rejected and counted (decode_errors, stats().rejected), and a message
+// that cannot be sent so is dropped and counted (write_errors).
+//
+// Authenticated messages (SealedMsg, from AuthenticatedTeamLink) travel as
+// the typed fields of their inner message with `auth` = the envelope without
+// its payload (header and MAC); the receiving link rebuilds the exact
+// envelope bytes (header + encode_message() of the typed fields + MAC) and
+// hands that SealedMsg up, so the MAC is checked over what the sender sealed.
 //
 // QoS per topic: the table in onboard/team/team_topics.hpp (TeamTopicSpec:
 // reliability, durability, writer/reader keep-last depth), one per TeamTopic.
@@ -27,8 +38,9 @@
 // lost robot's pending work (accepted assistance, claimed goal) on Lost/Left.
 //
 // No threads: receive() (or poll()) takes from the readers without blocking,
-// from the agent's loop. Byte counts are serialized sample sizes
-// (packet_wire_size(payload)), not RTPS/UDP headers or retransmits.
+// from the agent's loop. Byte counts are serialized sample sizes, measured by
+// Cyclone's own serializer (sample_wire_size), not RTPS/UDP headers or
+// retransmits.
 #include <array>
 #include <chrono>
 #include <cstdint>
@@ -45,13 +57,14 @@
 
 namespace dvlc::onboard {
 
-inline constexpr uint8_t kPresenceKind = 255;
-// Serialized Packet size without payload: 4 encapsulation + 28 header bytes;
-// Cyclone pads the whole to a multiple of 4.
-inline constexpr uint32_t kPacketOverhead = 32;
-inline constexpr uint32_t packet_wire_size(size_t payload) {
-  return kPacketOverhead + ((static_cast<uint32_t>(payload) + 3u) & ~3u);
-}
+// A sample's serialized header: 4 encapsulation bytes, sent_ns 8, seq 8,
+// sender 4, auth length 4 (then the auth bytes, 61 when sealed, and the message).
+inline constexpr uint32_t kSampleHeaderBytes = 28;
+// The serialized size of the sample publish(m) writes (XCDR1, its 4-byte
+// encapsulation header included, padded to a multiple of 4, as Cyclone's
+// serializer writes it; the same size counts at sender and receivers);
+// 0 when m cannot be sent (over a limit of dds_message_mapping.hpp).
+uint32_t sample_wire_size(const TeamMessage& m);
 
 struct DdsTeamLinkConfig {
   int domain_id = 0;
@@ -123,7 +136,7 @@ class DdsTeamLink final : public TeamLink {
   DdsTeamLink(const DdsTeamLinkConfig& cfg, const hal::Clock& clock);
   bool setup(std::string* error);
   void take_topic(TeamTopic t);
-  void write_packet(TeamTopic t, uint8_t kind, const std::vector<uint8_t>& payload, const char* kind_name);
+  void write_sample(TeamTopic t, const void* sample, const char* kind_name);
 
   DdsTeamLinkConfig cfg_;
   const hal::Clock& clock_;

@@ -17,6 +17,10 @@ constexpr size_t kMaxDeltaBytes = 8u << 20;
 json vec(hal::Vec2 v) { return json::array({v.x, v.y}); }
 hal::Vec2 vec_from(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
 
+json map_json(uint32_t first_index, uint32_t cell_count, std::vector<uint8_t> zlib) {
+  return {{"k", "map"}, {"f", first_index}, {"c", cell_count}, {"z", json::binary(std::move(zlib))}};
+}
+
 struct Encoder {
   json operator()(const MissionMsg& m) const { return {{"k", "mission"}, {"i", m.instruction}, {"l", m.leader}}; }
   json operator()(const AllocationProposal& m) const { return {{"k", "proposal"}, {"r", m.round}, {"t", m.task_assign}}; }
@@ -31,7 +35,7 @@ struct Encoder {
             {"g", m.has_goal ? vec(m.goal) : json()}, {"n", m.steps}};
   }
   json operator()(const MapDeltaMsg& m) const {
-    return {{"k", "map"}, {"f", m.first_index}, {"c", m.cell_count}, {"z", json::binary(zlib_compress(m.rle))}};
+    return map_json(m.first_index, m.cell_count, zlib_compress(m.rle));
   }
   json operator()(const CandidatesMsg& m) const {
     json a = json::array();
@@ -128,6 +132,21 @@ std::optional<TeamMessage> decode_message(const std::vector<uint8_t>& bytes, std
     const json j = json::from_cbor(bytes);
     if (!j.is_object()) throw std::runtime_error("not a CBOR map");
     return decode_json(j);
+  } catch (const std::exception& e) {
+    if (error) *error = e.what();
+    return std::nullopt;
+  }
+}
+
+std::vector<uint8_t> encode_compressed_map_delta(const CompressedMapDelta& d) {
+  return json::to_cbor(map_json(d.first_index, d.cell_count, d.zlib));
+}
+
+std::optional<CompressedMapDelta> decode_compressed_map_delta(const std::vector<uint8_t>& bytes, std::string* error) {
+  try {
+    const json j = json::from_cbor(bytes);
+    if (!j.is_object() || j.at("k") != "map") throw std::runtime_error("not a map delta");
+    return CompressedMapDelta{j.at("f").get<uint32_t>(), j.at("c").get<uint32_t>(), j.at("z").get_binary()};
   } catch (const std::exception& e) {
     if (error) *error = e.what();
     return std::nullopt;

@@ -13,7 +13,7 @@
 // | dvlc_map         | MapDeltaMsg (zlib inside)        | reliable    | volatile        | keep-last 64/256|
 // | dvlc_candidates  | CandidatesMsg                    | reliable    | volatile        | keep-last 4/8   |
 // | dvlc_state       | RobotStateMsg                    | best-effort | volatile        | keep-last 1/1   |
-// | dvlc_presence    | (link internal, kind 255)        | reliable    | transient-local | keep-last 1/1   |
+// | dvlc_presence    | (link internal: incarnation)     | reliable    | transient-local | keep-last 1/1   |
 #include <array>
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,5 @@
 # The DDS team link against real Cyclone DDS on loopback (config/cyclonedds.xml).
-# Each test uses a domain id of its own (69..79) so that ctest -j cannot mix them.
+# Each test uses a domain id of its own (69..79, 91, 92) so that ctest -j cannot mix them.
 set(_dds_xml DVLC_CYCLONEDDS_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds.xml")
 
 add_executable(dds_teammate dds_teammate.cpp)

@@ -10,7 +10,9 @@
 #include <dds/ddsi/ddsi_serdata.h>
 
 #include "dds_test_util.hpp"
-#include "dvlc_team.h"
+#include "onboard/team/auth_envelope.hpp"
+#include "onboard/team/authenticated_team_link.hpp"
+#include "onboard/team/dds_message_mapping.hpp"
 #include "onboard/team/lossy_team_link.hpp"
 
 namespace dvlc::onboard {
@@ -76,7 +78,7 @@ TEST(DdsTeamLink, EveryMessageKindArrivesEqualAtEveryTeammate) {
         EXPECT_FALSE(matched[k]) << "duplicate kind " << message_kind(e->body);
         matched[k] = true;
         EXPECT_TRUE(ddstest::same_message(e->body, sent[k])) << message_kind(e->body);
-        EXPECT_EQ(e->wire_bytes, packet_wire_size(encoded_size(sent[k])));
+        EXPECT_EQ(e->wire_bytes, sample_wire_size(sent[k]));
         EXPECT_GT(e->seq, 0u);
         EXPECT_GT(e->sent.count(), 0);
       }
@@ -86,6 +88,52 @@ TEST(DdsTeamLink, EveryMessageKindArrivesEqualAtEveryTeammate) {
   EXPECT_EQ(links[0]->stats().rejected, 0u);
   EXPECT_EQ(links[2]->stats().received, 28u);
   std::printf("%s", links[2]->status().c_str());
+}
+
+// A sealed message crosses as typed fields plus its envelope's header and
+// MAC, and arrives as the very envelope it was.
+TEST(DdsTeamLink, SealedMessagesArriveAsTheirExactEnvelope) {
+  auto links = open_team(91, {0, 1});
+  std::vector<SealedMsg> sent;
+  uint64_t seq = 100;
+  for (const auto& m : ddstest::one_of_each(0)) {
+    if (topic_of(m) == TeamTopic::State) continue;  // best-effort keep-last 1: may be overwritten
+    AuthHeader h{0, ++seq, 1000, static_cast<uint8_t>(m.index())};
+    sent.push_back(SealedMsg{h.kind, seal_envelope(std::vector<uint8_t>(32, 7), h, encode_message(m))});
+    links[0]->publish(sent.back());
+  }
+  auto got = receive_n(*links[1], sent.size(), 5s);
+  ASSERT_EQ(got.size(), sent.size()) << links[1]->status();
+  size_t matched = 0;
+  for (const auto& e : got) {
+    const auto* s = std::get_if<SealedMsg>(&e.body);
+    ASSERT_NE(s, nullptr) << message_kind(e.body);
+    for (const auto& want : sent)
+      if (want.kind == s->kind && want.bytes == s->bytes) ++matched;
+    EXPECT_EQ(e.wire_bytes, sample_wire_size(*s));
+  }
+  EXPECT_EQ(matched, sent.size());
+  EXPECT_EQ(links[1]->stats().rejected, 0u);
+  // Behind an AuthenticatedTeamLink: its bytes by kind are the DDS link's.
+  AuthenticatedTeamLink auth(*links[0], std::vector<uint8_t>(32, 7), g_clock);
+  const uint64_t before = links[0]->stats().bytes_sent;
+  auth.publish(GoalMsg{true, {1, 2}});
+  EXPECT_EQ(auth.stats().bytes_sent_by_kind.at("goal"), links[0]->stats().bytes_sent - before);
+  EXPECT_GT(links[0]->stats().bytes_sent - before, kSampleHeaderBytes + kAuthOverhead);
+}
+
+// Over a limit of the mapping: not written, counted, and the link goes on.
+TEST(DdsTeamLink, AMessageOverALimitIsNotSentButCounted) {
+  auto links = open_team(92, {0, 1});
+  links[0]->publish(TerminationMsg{std::string(kMaxStringBytes + 1, 'x')});
+  links[0]->publish(SealedMsg{13, {1, 2, 3}});  // not an envelope
+  links[0]->publish(TerminationMsg{"fine"});
+  EXPECT_EQ(links[0]->dds_stats().write_errors, 2u);
+  EXPECT_EQ(links[0]->stats().dropped, 2u);
+  EXPECT_EQ(links[0]->stats().sent, 1u);
+  auto got = receive_n(*links[1], 1, 3s);
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(std::get<TerminationMsg>(got[0].body).reason, "fine");
 }
 
 TEST(DdsTeamLink, LateJoinerCatchesUpOnTransientLocalTopics) {
@@ -168,7 +216,7 @@ TEST(DdsTeamLink, ByteCountersAgreeBetweenSenderAndReceivers) {
     for (const auto& m : ddstest::one_of_each(s)) {
       if (topic_of(m) == TeamTopic::State) continue;  // best-effort: counted, but may be overwritten
       links[s]->publish(m);
-      expected_sent[s] += packet_wire_size(encoded_size(m));
+      expected_sent[s] += sample_wire_size(m);
     }
   }
   for (int r = 0; r < 3; ++r) ASSERT_EQ(receive_n(*links[r], 26, 5s).size(), 26u) << links[r]->status();
@@ -192,28 +240,48 @@ TEST(DdsTeamLink, ByteCountersAgreeBetweenSenderAndReceivers) {
   std::printf("%s", links[0]->status().c_str());
 }
 
-// The counted size is Cyclone's own serialized size of the sample.
+// The counted size is Cyclone's own serialized size of the sample, on every
+// topic, for plain and sealed messages (typed fields plus 61 auth bytes).
 TEST(DdsTeamLink, CountedBytesAreTheSerializedSampleSize) {
   auto link = open_link(loopback_config(70, 5, {}), g_clock);
   const dds_entity_t pp = dds_create_participant(70, nullptr, nullptr);  // joins the link's domain
   ASSERT_GT(pp, 0);
-  const dds_entity_t tp = dds_create_topic(pp, &dvlc_team_Packet_desc, topic_name(TeamTopic::Statements), nullptr, nullptr);
+  std::array<dds_entity_t, kTeamTopicCount> rd{};
   dds_qos_t* q = dds_create_qos();
-  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
-  const dds_entity_t rd = dds_create_reader(pp, tp, q, nullptr);
+  dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+  for (size_t t = 0; t + 1 < kTeamTopicCount; ++t) {
+    const auto topic = static_cast<TeamTopic>(t);
+    if (topic_reliable(topic))
+      dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+    else
+      dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+    const dds_entity_t tp = dds_create_topic(pp, &topic_descriptor(topic), topic_name(topic), nullptr, nullptr);
+    ASSERT_GT(tp, 0) << topic_name(topic);
+    rd[t] = dds_create_reader(pp, tp, q, nullptr);
+    ASSERT_GT(rd[t], 0);
+    ASSERT_TRUE(wait_until([&] { return link->matched_readers(topic) >= 1; }, 5s)) << topic_name(topic);
+  }
   dds_delete_qos(q);
-  ASSERT_GT(rd, 0);
-  ASSERT_TRUE(wait_until([&] { return link->matched_readers(TeamTopic::Statements) >= 1; }, 5s));
-  for (int len = 0; len < 8; ++len) {
-    const DiscoveryMsg m{std::string(static_cast<size_t>(len), 'x'), "", false, {0, 0}};
+  std::vector<TeamMessage> msgs;
+  for (int len = 0; len < 8; ++len) msgs.push_back(DiscoveryMsg{std::string(static_cast<size_t>(len), 'x'), "", false, {0, 0}});
+  for (const auto& m : ddstest::one_of_each(1)) {
+    msgs.push_back(m);
+    AuthHeader h{5, 9, 1000, static_cast<uint8_t>(m.index())};
+    msgs.push_back(SealedMsg{h.kind, seal_envelope(std::vector<uint8_t>(32, 1), h, encode_message(m))});
+  }
+  for (const auto& m : msgs) {
+    const TeamTopic t = topic_of(m);
     const uint64_t before = link->stats().bytes_sent;
     link->publish(m);
     ddsi_serdata* sd[1] = {nullptr};
     dds_sample_info_t si[1];
-    ASSERT_TRUE(wait_until([&] { return dds_takecdr(rd, sd, 1, si, DDS_ANY_STATE) == 1; }, 2s));
-    EXPECT_EQ(link->stats().bytes_sent - before, ddsi_serdata_size(sd[0])) << "payload " << encoded_size(m);
+    ASSERT_TRUE(wait_until([&] { return dds_takecdr(rd[static_cast<size_t>(t)], sd, 1, si, DDS_ANY_STATE) == 1; }, 2s))
+        << message_kind(m) << " on " << topic_name(t);
+    EXPECT_EQ(link->stats().bytes_sent - before, ddsi_serdata_size(sd[0])) << message_kind(m) << " on " << topic_name(t);
+    EXPECT_EQ(sample_wire_size(m), ddsi_serdata_size(sd[0])) << message_kind(m);
     ddsi_serdata_unref(sd[0]);
   }
+  EXPECT_EQ(link->dds_stats().write_errors, 0u) << link->dds_stats().last_error;
   dds_delete(pp);
 }
 

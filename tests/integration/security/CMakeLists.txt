@@ -16,7 +16,7 @@ dvlc_test(NAME test_dds_forged_publisher
           SOURCES test_dds_forged_publisher.cpp
                   ${PROJECT_SOURCE_DIR}/tools/dvlc/launch_plan.cpp
                   ${PROJECT_SOURCE_DIR}/tools/dvlc/process_group.cpp
-          DEPS dvlc_runner dvlc_onboard_daemon dvlc_onboard_team fmt::fmt
+          DEPS dvlc_runner dvlc_onboard_daemon dvlc_onboard_team dvlc_team_idl fmt::fmt
           LABELS "integration;multiprocess" TIMEOUT 180)
 target_compile_definitions(test_dds_forged_publisher PRIVATE DVLC_CYCLONEDDS_XML="${PROJECT_SOURCE_DIR}/config/cyclonedds.xml"
                            DVLC_BIN_DIR="$<TARGET_FILE_DIR:dvlcd>" DVLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

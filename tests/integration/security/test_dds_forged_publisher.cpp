@@ -1,9 +1,13 @@
 // Authenticated team messages over the real Cyclone DDS link on loopback:
 // robots 0 and 1 behind AuthenticatedTeamLinks (the fleet key); a forged
 // publisher (its own DDS participant) claims to be robot 0 and sends plain,
-// wrongly keyed, tampered and replayed messages. Robot 1 receives robot 0's
-// genuine messages and none of the forged ones, and counts each class.
+// wrongly keyed, tampered and replayed messages, and a raw DDS writer sends
+// samples of the team's IDL types with typed fields or auth bytes changed
+// and malformed ones (unknown kind, string and sequence too long, auth of the
+// wrong length). Robot 1 receives robot 0's genuine messages and none of the
+// forged ones, and counts each class.
 #include <gtest/gtest.h>
+#include <dds/dds.h>
 
 #include "tests/integration/security/auth_log.hpp"
 #include <fmt/format.h>
@@ -20,6 +24,7 @@
 #include "tools/dvlc/launch_plan.hpp"
 #include "tools/dvlc/process_group.hpp"
 #include "onboard/team/authenticated_team_link.hpp"
+#include "onboard/team/dds_message_mapping.hpp"
 #include "tests/integration/dds/dds_test_util.hpp"
 
 using namespace dvlc;
@@ -30,6 +35,51 @@ namespace {
 constexpr int kDomain = 83;  // of its own (the DDS tests use 69..79)
 const std::vector<uint8_t> kFleetKey(32, 0x61);
 const std::vector<uint8_t> kOtherKey(32, 0x16);
+
+// A DDS participant of its own writing raw samples of the team's IDL types
+// (one writer per topic, with the topic's reliability and durability).
+class RawPublisher {
+ public:
+  explicit RawPublisher(int domain) : pp_(dds_create_participant(domain, nullptr, nullptr)) {}
+  ~RawPublisher() { dds_delete(pp_); }
+  RawPublisher(const RawPublisher&) = delete;
+  RawPublisher& operator=(const RawPublisher&) = delete;
+
+  // Creates the writer of `t` and waits until `readers` readers matched it.
+  bool open(TeamTopic t, int readers) {
+    const TeamTopicSpec& q = topic_spec(t);
+    const dds_entity_t tp = dds_create_topic(pp_, &topic_descriptor(t), q.name, nullptr, nullptr);
+    dds_qos_t* qos = dds_create_qos();
+    dds_qset_reliability(qos, q.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_SECS(1));
+    dds_qset_durability(qos, q.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+    dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
+    writers_[static_cast<size_t>(t)] = dds_create_writer(pp_, tp, qos, nullptr);
+    dds_delete_qos(qos);
+    return ddstest::wait_until([&] {
+      dds_publication_matched_status_t st{};
+      dds_get_publication_matched_status(writers_[static_cast<size_t>(t)], &st);
+      return static_cast<int>(st.current_count) >= readers;
+    }, 10s);
+  }
+  dds_return_t write(TeamTopic t, const void* sample) { return dds_write(writers_[static_cast<size_t>(t)], sample); }
+  // The sample a DdsTeamLink would write for `m` (sender `sender`), to change before writing.
+  template <class S>
+  S& typed(const TeamMessage& m, int sender, OutgoingSample& out) {
+    EXPECT_EQ(to_sample(m, {1, 1, sender}, out), "") << message_kind(m);
+    return *static_cast<S*>(const_cast<void*>(out.data()));
+  }
+
+ private:
+  dds_entity_t pp_;
+  std::array<dds_entity_t, kTeamTopicCount> writers_{};
+};
+
+const SealedMsg* recorded_of_kind(const std::vector<SealedMsg>& recorded, const TeamMessage& like) {
+  for (const auto& r : recorded)
+    if (r.kind == like.index()) return &r;
+  return nullptr;
+}
+
 }  // namespace
 
 TEST(DdsForgedPublisher, ForgedMessagesAreRejectedAndCountedGenuineOnesArrive) {
@@ -61,23 +111,68 @@ TEST(DdsForgedPublisher, ForgedMessagesAreRejectedAndCountedGenuineOnesArrive) {
     return recorded.size() >= 2;
   }, 10s));
 
+  const SealedMsg* goal = recorded_of_kind(recorded, GoalMsg{});
+  const SealedMsg* found = recorded_of_kind(recorded, DiscoveryMsg{});
+  ASSERT_TRUE(goal && found);
+
   // The forgeries, all claiming sender 0.
   forger->publish(TerminationMsg{"forged: mission over"});                      // unsigned
   forger->publish(AssistRequestMsg{9, "closed door", {5, 3}, {5.7, 3}, "open_door", 1});
   AuthenticatedTeamLink wrong(*forger, kOtherKey, clock);
   forger->publish(wrong.seal(TerminationMsg{"wrong key"}));                     // bad MAC
-  SealedMsg tampered = recorded[1];
-  tampered.bytes[kAuthHeaderSize + 2] ^= 0x01;
-  forger->publish(tampered);                                                   // bad MAC
+  // Raw samples: robot 0's genuine envelope with a typed field changed, and
+  // with its auth header changed (a new sequence number, as if not a replay).
+  RawPublisher raw(kDomain);
+  for (TeamTopic t : {TeamTopic::Mission, TeamTopic::Goal, TeamTopic::Statements})
+    ASSERT_TRUE(raw.open(t, 4)) << topic_name(t);  // l0, l1, forger, spy
+  {
+    OutgoingSample out;  // "found the clock" -> "found the block": same length, so only the MAC fails
+    raw.typed<dvlc_team_StatementSample>(*found, 0, out).body._u.discovery.statement =
+        const_cast<char*>("found the block");
+    ASSERT_EQ(raw.write(TeamTopic::Statements, out.data()), DDS_RETCODE_OK);  // bad MAC
+    OutgoingSample longer;  // a longer payload than the sealed header's length: malformed
+    raw.typed<dvlc_team_StatementSample>(*found, 0, longer).body._u.discovery.target =
+        const_cast<char*>("fire extinguisher");
+    ASSERT_EQ(raw.write(TeamTopic::Statements, longer.data()), DDS_RETCODE_OK);  // malformed
+  }
+  {
+    OutgoingSample out;
+    auto& g = raw.typed<dvlc_team_GoalSample>(*goal, 0, out);
+    ASSERT_EQ(g.auth._length, kAuthOverhead);
+    g.auth._buffer[15] ^= 0x40;  // the sequence number's last byte
+    ASSERT_EQ(raw.write(TeamTopic::Goal, out.data()), DDS_RETCODE_OK);  // bad MAC
+  }
   forger->publish(recorded[0]);                                                // replayed
   forger->publish(recorded[1]);                                                // replayed
+  // Malformed samples, rejected by robot 1's DDS link before authentication.
+  {
+    dvlc_team_MissionSample m{};
+    m.sender = 0;
+    m.body._d = 99;  // no such kind
+    ASSERT_EQ(raw.write(TeamTopic::Mission, &m), DDS_RETCODE_OK);
+    std::string longest(kMaxStringBytes + 1, 'x');
+    m.body._d = static_cast<uint8_t>(TeamMessage(TerminationMsg{}).index());
+    m.body._u.termination.reason = longest.data();
+    ASSERT_EQ(raw.write(TeamTopic::Mission, &m), DDS_RETCODE_OK);
+    std::vector<char*> objects(kMaxSequenceItems + 1, const_cast<char*>("clock,1,2"));
+    dvlc_team_StatementSample sc{};
+    sc.body._d = static_cast<uint8_t>(TeamMessage(SceneMsg{}).index());
+    sc.body._u.scene.objects = {static_cast<uint32_t>(objects.size()), static_cast<uint32_t>(objects.size()),
+                                objects.data(), false};
+    ASSERT_EQ(raw.write(TeamTopic::Statements, &sc), DDS_RETCODE_OK);
+    OutgoingSample out;
+    auto& g = raw.typed<dvlc_team_GoalSample>(*goal, 0, out);
+    g.auth._length = kAuthOverhead - 1;  // neither plain nor a header and MAC
+    ASSERT_EQ(raw.write(TeamTopic::Goal, out.data()), DDS_RETCODE_OK);
+  }
   // And one more genuine message, after them.
   a0.publish(TerminationMsg{"genuine end"});
 
   ASSERT_TRUE(ddstest::wait_until([&] {
     while (auto e = a1.receive()) got.push_back(*e);
     const auto& s = a1.auth_stats();
-    return got.size() >= 3 && s.unsigned_messages >= 2 && s.bad_mac >= 2 && s.replayed >= 2;
+    return got.size() >= 3 && s.unsigned_messages >= 2 && s.bad_mac >= 3 && s.malformed >= 1 && s.replayed >= 2 &&
+           l1->dds_stats().decode_errors >= 4;
   }, 10s)) << a1.status() << "\n" << l1->status();
   // Let anything late arrive, then check nothing forged got through.
   std::this_thread::sleep_for(300ms);
@@ -90,11 +185,14 @@ TEST(DdsForgedPublisher, ForgedMessagesAreRejectedAndCountedGenuineOnesArrive) {
   for (const auto& e : got) EXPECT_EQ(e.sender, 0);
   const auto& s = a1.auth_stats();
   EXPECT_EQ(s.unsigned_messages, 2u);
-  EXPECT_EQ(s.bad_mac, 2u);
+  EXPECT_EQ(s.bad_mac, 3u);
   EXPECT_EQ(s.replayed, 2u);
+  EXPECT_EQ(s.malformed, 1u);
   EXPECT_EQ(s.accepted, 3u);
+  EXPECT_EQ(l1->dds_stats().decode_errors, 4u) << l1->status();
+  EXPECT_EQ(l1->stats().rejected, 4u);
   EXPECT_EQ(a1.stats().rejected, s.rejected() + l1->stats().rejected);
-  std::printf("%s\n", a1.status().c_str());
+  std::printf("%s\n%s", a1.status().c_str(), l1->status().c_str());
 }
 
 // The same over Cyclone DDS against a running dvlcd (hal: sim, its world
@@ -106,8 +204,10 @@ TEST(DdsForgedPublisher, ForgedMessagesAreRejectedAndCountedGenuineOnesArrive) {
 // and then that message again, robot 0's own message back as if from 1, and
 // one sealed 100 s in the past. The daemon rejects and counts each (its log:
 // "AUTH rejected ... unsigned=1 bad_mac=1 wrong_sender=1 replayed=1
-// stale=1"), keeps running (state messages after the forged termination) and
-// obeys the genuine sealed termination at the end.
+// stale=1"); raw samples of an unknown kind, a string and a sequence too long
+// do not reach authentication (the counters stay as they are). It keeps
+// running (state messages after the forgeries) and obeys the genuine sealed
+// termination at the end.
 namespace {
 
 namespace fs = std::filesystem;
@@ -212,6 +312,28 @@ TEST(DdsForgedPublisher, RunningDaemonRejectsAndCountsForgedAndReplayedMessages)
   send(genuine);                                             // replayed
   send(*own);                                                // wrong sender (robot 0's own, from 1)
   send(old.seal(GoalMsg{true, {1, 1}}));                     // stale
+  // Malformed raw samples (rejected by the daemon's DDS link, never authenticated).
+  RawPublisher raw(kTeamDomain);
+  ASSERT_TRUE(raw.open(TeamTopic::Mission, 3));  // the daemon, the forger, the tap
+  ASSERT_TRUE(raw.open(TeamTopic::Statements, 3));
+  {
+    dvlc_team_MissionSample m{};
+    m.sender = 1;
+    m.body._d = 200;  // no such kind
+    ASSERT_EQ(raw.write(TeamTopic::Mission, &m), DDS_RETCODE_OK);
+    std::string longest(kMaxStringBytes + 1, 'x');
+    m.body._d = static_cast<uint8_t>(TeamMessage(TerminationMsg{}).index());
+    m.body._u.termination.reason = longest.data();
+    ASSERT_EQ(raw.write(TeamTopic::Mission, &m), DDS_RETCODE_OK);
+    std::vector<char*> objects(kMaxSequenceItems + 1, const_cast<char*>("clock,1,2"));
+    dvlc_team_StatementSample sc{};
+    sc.sender = 1;
+    sc.body._d = static_cast<uint8_t>(TeamMessage(SceneMsg{}).index());
+    sc.body._u.scene.objects = {static_cast<uint32_t>(objects.size()), static_cast<uint32_t>(objects.size()),
+                                objects.data(), false};
+    ASSERT_EQ(raw.write(TeamTopic::Statements, &sc), DDS_RETCODE_OK);
+    std::this_thread::sleep_for(1s);  // taken by the daemon before its counters are read below
+  }
   ASSERT_TRUE(ddstest::wait_until([&] {
     const auto log = slurp(robot.log);
     return auth_counter(log, "unsigned") >= 1 && auth_counter(log, "bad_mac") >= 1 &&

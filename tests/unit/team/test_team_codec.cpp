@@ -71,3 +71,23 @@ TEST(TeamCodec, GarbageIsRejectedNotThrown) {
   bytes.resize(bytes.size() / 2);
   EXPECT_FALSE(decode_message(bytes).has_value());
 }
+
+// The compressed form of a map delta (the DDS link carries these zlib bytes as
+// they are): the same bytes as encode_message(), and back.
+TEST(TeamCodec, CompressedMapDeltaIsTheEncodedDeltaByteForByte) {
+  MapDeltaMsg d;
+  d.first_index = 77;
+  d.cell_count = 900;
+  for (int i = 0; i < 300; ++i) d.rle.insert(d.rle.end(), {static_cast<uint8_t>(1 + i % 90), static_cast<uint8_t>(1 + i % 2)});
+  const CompressedMapDelta c{77, 900, zlib_compress(d.rle)};
+  EXPECT_EQ(encode_compressed_map_delta(c), encode_message(d));
+  auto back = decode_compressed_map_delta(encode_message(d));
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->first_index, 77u);
+  EXPECT_EQ(back->cell_count, 900u);
+  EXPECT_EQ(back->zlib, c.zlib);
+  std::string err;
+  EXPECT_FALSE(decode_compressed_map_delta(encode_message(GoalMsg{}), &err));
+  EXPECT_FALSE(err.empty());
+  EXPECT_FALSE(decode_compressed_map_delta({0xff, 0x00}));
+}
