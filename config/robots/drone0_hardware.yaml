@@ -12,11 +12,13 @@ prompts_dir: ../../prompts              # /usr/local/share/dvlc/prompts once ins
 reasoner:
   backend: http                         # an OpenAI-compatible VLM server
   base_url: http://192.168.10.2:8000/v1
-  model: Qwen2.5-VL-7B-Instruct
+  model: Qwen/Qwen2.5-VL-7B-Instruct   # what `vllm serve Qwen/Qwen2.5-VL-7B-Instruct` answers to
   api_key_file: ${CREDENTIALS_DIRECTORY}/vlm-key   # LoadCredential=vlm-key:/etc/dvlc/vlm.key
   connect_timeout_ms: 3000
   total_timeout_ms: 60000
   max_retries: 3
+  max_concurrency: 2                    # requests in flight for this robot
+  image_format: png                     # or jpeg: smaller requests over the radio link
   bbox_format: pixels_resized
 sensors:
   lidar:

@@ -12,7 +12,7 @@ prompts_dir: ../../prompts
 reasoner:
   backend: http
   base_url: http://192.168.10.2:8000/v1
-  model: Qwen2.5-VL-7B-Instruct
+  model: Qwen/Qwen2.5-VL-7B-Instruct
   api_key_file: ${CREDENTIALS_DIRECTORY}/vlm-key
   bbox_format: pixels_resized
 can:

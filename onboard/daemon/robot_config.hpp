@@ -15,7 +15,7 @@
 //   prompts_dir: ../../prompts
 //   reasoner: {backend: builtin|http|replay, base_url, model, api_key_file,
 //              connect_timeout_ms, total_timeout_ms, max_retries, max_concurrency,
-//              bbox_format: pixels|pixels_resized|norm1000, structured_output,
+//              bbox_format: pixels|pixels_resized|norm1000, image_format: png|jpeg, structured_output,
 //              temperature, max_tokens, replay_file, latency_s}
 //   can: {...}                 # drivers/canopen/can_config.hpp, checked key by key
 //   sensors:
@@ -63,6 +63,7 @@ struct ReasonerSettings {
   int max_retries = 3;
   int max_concurrency = 2;
   BboxFormat bbox_format = BboxFormat::Pixels;
+  ImageFormat image_format = ImageFormat::Png;
   bool structured_output = true;
   double temperature = 0.0;
   int max_tokens = 1024;

@@ -74,6 +74,7 @@ HttpReasonerConfig to_http_reasoner_config(const RobotConfig& robot) {
   h.max_retries = s.max_retries;
   h.max_concurrency = s.max_concurrency;
   h.bbox_format = s.bbox_format;
+  h.image_format = s.image_format;
   h.structured_output = s.structured_output;
   h.temperature = s.temperature;
   h.max_tokens = s.max_tokens;

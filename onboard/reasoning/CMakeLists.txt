@@ -9,4 +9,4 @@ else()
 endif()
 dvlc_library(NAME dvlc_onboard_reasoning
   PUBLIC_DEPS dvlc_hal dvlc_onboard_perception dvlc_onboard_mapping nlohmann_json::nlohmann_json
-  PRIVATE_DEPS CURL::libcurl OpenSSL::Crypto PNG::PNG ${_dvlc_httplib} Threads::Threads)
+  PRIVATE_DEPS CURL::libcurl OpenSSL::Crypto PNG::PNG ${OpenCV_LIBS} ${_dvlc_httplib} Threads::Threads)

@@ -14,29 +14,58 @@ namespace dvlc::onboard {
 namespace {
 constexpr std::string_view kPngPrefix = "data:image/png;base64,";
 constexpr std::string_view kJpegPrefix = "data:image/jpeg;base64,";
+constexpr std::string_view kJpgPrefix = "data:image/jpg;base64,";  // not standard, but seen in the wild
+
+bool well_formed(const hal::Image& img) {
+  return !img.empty() && img.rgb.size() == static_cast<size_t>(img.width) * img.height * 3;
+}
 }  // namespace
+
+std::optional<ImageFormat> image_format_from_name(const std::string& name) {
+  if (name == "png") return ImageFormat::Png;
+  if (name == "jpeg" || name == "jpg") return ImageFormat::Jpeg;
+  return std::nullopt;
+}
+
+const char* image_format_name(ImageFormat f) { return f == ImageFormat::Jpeg ? "jpeg" : "png"; }
 
 std::string user_text(const Json& user) { return user.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 std::string png_data_url(const hal::Image& img) {
-  if (img.empty() || img.rgb.size() != static_cast<size_t>(img.width) * img.height * 3) return {};
+  if (!well_formed(img)) return {};
   const auto png = encode_png(img);
   if (png.empty()) return {};
   return std::string(kPngPrefix) + base64_encode(png);
 }
 
+std::string jpeg_data_url(const hal::Image& img, int quality) {
+  if (!well_formed(img)) return {};
+  const auto jpeg = encode_jpeg(img, quality);
+  if (jpeg.empty()) return {};
+  return std::string(kJpegPrefix) + base64_encode(jpeg);
+}
+
+std::string image_data_url(const hal::Image& img, ImageFormat format, int jpeg_quality) {
+  return format == ImageFormat::Jpeg ? jpeg_data_url(img, jpeg_quality) : png_data_url(img);
+}
+
 std::optional<hal::Image> image_from_data_url(const std::string& url) {
-  if (url.rfind(kPngPrefix, 0) != 0) return std::nullopt;  // JPEG is not decoded here
-  auto bytes = base64_decode(url.substr(kPngPrefix.size()));
+  const bool png = url.rfind(kPngPrefix, 0) == 0;
+  const size_t skip = png                                 ? kPngPrefix.size()
+                      : url.rfind(kJpegPrefix, 0) == 0 ? kJpegPrefix.size()
+                      : url.rfind(kJpgPrefix, 0) == 0  ? kJpgPrefix.size()
+                                                       : 0;
+  if (skip == 0) return std::nullopt;
+  auto bytes = base64_decode(url.substr(skip));
   if (!bytes) return std::nullopt;
-  return decode_png(*bytes);
+  return png ? decode_png(*bytes) : decode_jpeg(*bytes);
 }
 
 ChatBody build_chat_body(const ReasonerRequest& q, const std::string& system_prompt, const ChatBodyOptions& opt) {
   ChatBody out;
   std::vector<std::string> urls;
   for (const auto& img : q.images) {
-    std::string u = png_data_url(img);
+    std::string u = image_data_url(img, opt.image_format, opt.jpeg_quality);
     if (u.empty()) {
       out.text_only_fallback = true;
       urls.clear();
@@ -154,8 +183,12 @@ ChatRequest parse_chat_request(const std::string& body) {
           const std::string url = iu.is_object() && iu.contains("url") && iu["url"].is_string()
                                       ? iu["url"].get<std::string>()
                                       : (iu.is_string() ? iu.get<std::string>() : std::string{});
-          if (auto img = image_from_data_url(url)) r.images.push_back(std::move(*img));
-          else ++r.undecodable_images;
+          if (auto img = image_from_data_url(url)) {
+            r.images.push_back(std::move(*img));
+            if (url.rfind(kPngPrefix, 0) != 0) ++r.jpeg_images;
+          } else {
+            ++r.undecodable_images;
+          }
         }
       }
     }

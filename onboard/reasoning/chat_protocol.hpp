@@ -7,6 +7,9 @@
 // Request: {model, messages: [{role: system, content: <prompt text>},
 //   {role: user, content: [{type: text, text: <user JSON>},
 //   {type: image_url, image_url: {url: "data:image/png;base64,..."}}, ...]}],
+//   (or "data:image/jpeg;base64,..." with ImageFormat::Jpeg: several times
+//   smaller for photo-like camera frames; request size is what hosted
+//   services cap)
 //   temperature, max_tokens, response_format}. response_format is the nested
 // form {type: json_schema, json_schema: {name, schema, strict: true}} (vLLM
 // and llama.cpp both read json_schema.schema), or {type: json_object}.
@@ -21,12 +24,19 @@
 namespace dvlc::onboard {
 
 enum class ResponseFormat { JsonSchema, JsonObject, None };
+enum class ImageFormat { Png, Jpeg };
+
+// "png" | "jpeg" (also "jpg"); nullopt for anything else.
+std::optional<ImageFormat> image_format_from_name(const std::string& name);
+const char* image_format_name(ImageFormat f);
 
 struct ChatBodyOptions {
   std::string model;
   ResponseFormat format = ResponseFormat::JsonSchema;
   double temperature = 0.0;
   int max_tokens = 1024;
+  ImageFormat image_format = ImageFormat::Png;
+  int jpeg_quality = 90;
 };
 
 struct ChatBody {
@@ -40,6 +50,10 @@ ChatBody build_chat_body(const ReasonerRequest& request, const std::string& syst
 std::string user_text(const Json& user);
 // "data:image/png;base64,..." or "" when the image is empty or cannot be encoded.
 std::string png_data_url(const hal::Image& img);
+// "data:image/jpeg;base64,..." or "" likewise.
+std::string jpeg_data_url(const hal::Image& img, int quality = 90);
+std::string image_data_url(const hal::Image& img, ImageFormat format, int jpeg_quality = 90);
+// A PNG or JPEG data URL (image/png, image/jpeg, image/jpg) decoded to RGB.
 std::optional<hal::Image> image_from_data_url(const std::string& url);
 
 struct ChatCompletion {
@@ -59,6 +73,7 @@ struct ChatRequest {
   Json user;                      // user_text parsed (null when it is not JSON)
   std::vector<hal::Image> images;
   int undecodable_images = 0;
+  int jpeg_images = 0;            // of `images`, those sent as JPEG
   ResponseFormat format = ResponseFormat::None;
   Json schema;                    // json_schema.schema when given
   std::string error;              // non-empty: the body is not a usable chat request

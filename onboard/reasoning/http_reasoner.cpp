@@ -140,6 +140,8 @@ struct HttpReasoner::Impl {
     opt.model = c.model;
     opt.temperature = c.temperature;
     opt.max_tokens = c.max_tokens;
+    opt.image_format = c.image_format;
+    opt.jpeg_quality = c.jpeg_quality;
     bool tried_object = false;
     int retries = 0;
     for (;;) {
@@ -326,6 +328,7 @@ std::optional<ReasonerReply> HttpReasoner::poll(Ticket ticket) {
   stats_.latency_total_s += hal::to_seconds(r.latency);
   stats_.prompt_tokens += static_cast<uint64_t>(std::max(0, r.prompt_tokens));
   stats_.completion_tokens += static_cast<uint64_t>(std::max(0, r.completion_tokens));
+  stats_.retries += static_cast<uint64_t>(std::max(0, r.retries));
   if (!r.ok) ++stats_.failures;
   return r;
 }

@@ -31,6 +31,7 @@
 
 #include "hal/clock.hpp"
 #include "onboard/reasoning/bbox_format.hpp"
+#include "onboard/reasoning/chat_protocol.hpp"
 #include "onboard/reasoning/prompt_library.hpp"
 #include "onboard/reasoning/reasoner.hpp"
 
@@ -51,6 +52,8 @@ struct HttpReasonerConfig {
   bool structured_output = true;  // send response_format json_schema
   double temperature = 0.0;
   int max_tokens = 1024;
+  ImageFormat image_format = ImageFormat::Png;  // of the images' data URLs
+  int jpeg_quality = 90;
   bool virtual_clock = false;
   // With virtual_clock: > 0 hands every reply out after this many sim seconds
   // (a deterministic run whatever the machine's load); 0 uses the measured

@@ -2,9 +2,14 @@
 
 #include <png.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace dvlc::onboard {
 
@@ -85,6 +90,39 @@ bool write_png(const std::string& path, const hal::Image& img) {
   std::ofstream f(path, std::ios::binary);
   f.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   return static_cast<bool>(f);
+}
+
+std::vector<uint8_t> encode_jpeg(const hal::Image& img, int quality) {
+  std::vector<uint8_t> out;
+  if (img.empty() || img.rgb.size() != static_cast<size_t>(img.width) * img.height * 3) return out;
+  const cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<uint8_t*>(img.rgb.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  try {
+    if (!cv::imencode(".jpg", bgr, out, {cv::IMWRITE_JPEG_QUALITY, std::clamp(quality, 1, 100)})) out.clear();
+  } catch (const cv::Exception&) {
+    out.clear();
+  }
+  return out;
+}
+
+std::optional<hal::Image> decode_jpeg(const std::vector<uint8_t>& bytes) {
+  // SOI marker first: imdecode would take any format it knows.
+  if (bytes.size() < 4 || bytes[0] != 0xFF || bytes[1] != 0xD8) return std::nullopt;
+  cv::Mat bgr;
+  try {
+    bgr = cv::imdecode(bytes, cv::IMREAD_COLOR);
+  } catch (const cv::Exception&) {
+    return std::nullopt;
+  }
+  if (bgr.empty() || bgr.type() != CV_8UC3 || bgr.cols > 8192 || bgr.rows > 8192) return std::nullopt;
+  hal::Image img;
+  img.width = bgr.cols;
+  img.height = bgr.rows;
+  img.rgb.resize(static_cast<size_t>(img.width) * img.height * 3);
+  cv::Mat rgb(img.height, img.width, CV_8UC3, img.rgb.data());
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  return img;
 }
 
 static const char kB64[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

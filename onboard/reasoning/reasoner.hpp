@@ -29,6 +29,7 @@ struct ReasonerStats {
   uint64_t calls = 0, failures = 0, fallbacks = 0, invalid_replies = 0;
   double latency_total_s = 0;
   uint64_t prompt_tokens = 0, completion_tokens = 0;
+  uint64_t retries = 0;  // transport retries of the answered calls (the transcript's "retries", summed)
 };
 
 class Reasoner {

@@ -98,6 +98,7 @@ std::optional<ReasonerReply> ReplayReasoner::poll(Ticket ticket) {
   stats_.latency_total_s += hal::to_seconds(r.latency);
   stats_.prompt_tokens += static_cast<uint64_t>(std::max(0, r.prompt_tokens));
   stats_.completion_tokens += static_cast<uint64_t>(std::max(0, r.completion_tokens));
+  stats_.retries += static_cast<uint64_t>(std::max(0, r.retries));
   if (!r.ok) ++stats_.failures;
   return r;
 }

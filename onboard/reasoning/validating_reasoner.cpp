@@ -29,6 +29,7 @@ std::optional<ReasonerReply> ValidatingReasoner::poll(Ticket ticket) {
   e.latency += r->latency;
   stats_.prompt_tokens += static_cast<uint64_t>(std::max(0, r->prompt_tokens));
   stats_.completion_tokens += static_cast<uint64_t>(std::max(0, r->completion_tokens));
+  stats_.retries += static_cast<uint64_t>(std::max(0, r->retries));  // before the validator adds its own
 
   std::string err;
   Json obj;

@@ -8,6 +8,9 @@
 //    fallback ImmediateAnswerer (the built-in reasoner) on the original
 //    request, counted in stats().fallbacks (failures in stats().failures).
 // Whatever the primary does, the agent gets exactly one valid reply per ticket.
+// Tokens and stats().retries are summed over every reply of the primary
+// (resubmissions included), as the transcript under it records them; the
+// resubmissions themselves are counted as invalid_replies, not as retries.
 #include <map>
 #include <memory>
 #include <set>

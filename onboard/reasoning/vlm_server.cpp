@@ -190,6 +190,12 @@ VlmHttpAnswer VlmServer::handle_chat(const std::string& body, const std::string&
     count(&VlmServerStats::bad_requests);
     return {400, error_body(cr.error, "invalid_request_error")};
   }
+  {
+    std::lock_guard lk(mu_);
+    stats_.images += cr.images.size();
+    stats_.jpeg_images += static_cast<uint64_t>(cr.jpeg_images);
+    stats_.undecodable_images += static_cast<uint64_t>(cr.undecodable_images);
+  }
   if (config_.reject_json_schema && cr.format == ResponseFormat::JsonSchema) {
     count(&VlmServerStats::schema_refusals);
     return {400, error_body("response_format type 'json_schema' is not supported by this server", "invalid_request_error")};

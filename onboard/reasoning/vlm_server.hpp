@@ -3,7 +3,7 @@
 // answers chat completions with the built-in reasoner. It reads the same
 // requests HttpReasoner sends: the prompt type from the system message (the
 // exact text of its prompt library, else the "prompt_type:" marker line), the
-// user JSON from the text part, the images from PNG data URLs.
+// user JSON from the text part, the images from PNG or JPEG data URLs.
 //
 // Endpoints: POST /v1/chat/completions, GET /v1/models, GET /health.
 //
@@ -56,6 +56,7 @@ struct VlmServerConfig {
 struct VlmServerStats {
   uint64_t requests = 0, answered = 0, bad_requests = 0, unauthorized = 0, schema_refusals = 0;
   uint64_t faults_http500 = 0, faults_malformed = 0, faults_out_of_range = 0;
+  uint64_t images = 0, jpeg_images = 0, undecodable_images = 0;  // images of the readable requests
   std::map<std::string, uint64_t> by_prompt_type;
 };
 

@@ -306,10 +306,7 @@ json WorldServer::report(double wall_s) {
     t.id = s.id;
     t.steps = s.status.value("steps", 0);
     t.bytes_sent = s.status.value("bytes_sent", uint64_t{0});
-    t.vlm_calls = s.status.value("vlm_calls", uint64_t{0});
-    t.vlm_fallbacks = s.status.value("vlm_fallbacks", uint64_t{0});
-    t.vlm_invalid = s.status.value("vlm_invalid", uint64_t{0});
-    t.reasoning_s = s.status.value("reasoning_s", 0.0);
+    read_vlm_status(s.status, t);
     if (s.status.contains("reasoner")) in.reasoner = s.status["reasoner"].get<std::string>();
     if (s.status.contains("policy")) in.policy = s.status["policy"].get<std::string>();
     in.robots.push_back(std::move(t));

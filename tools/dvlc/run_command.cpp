@@ -66,6 +66,22 @@ void add_options(CLI::App* c, RunArgs& a) {
   c->add_option("--vlm-model", a.opt.vlm_model, "model name for the HTTP backend");
   c->add_option("--vlm-key-file", a.opt.vlm_key_file, "file holding the API key (mode 0600)");
   c->add_option("--bbox-format", a.opt.bbox_format, "box convention of the model: pixels | pixels_resized | norm1000");
+  c->add_option("--vlm-image-format", a.opt.image_format, "images sent as png or jpeg data URLs")
+      ->check(CLI::IsMember({"png", "jpeg"}))
+      ->capture_default_str();
+  c->add_option("--vlm-connect-timeout-ms", a.opt.vlm_connect_timeout_ms, "HTTP connect timeout per attempt (ms)")
+      ->check(CLI::Range(1, 600000))
+      ->capture_default_str();
+  c->add_option("--vlm-total-timeout-ms", a.opt.vlm_total_timeout_ms, "HTTP timeout of a whole attempt (ms)")
+      ->check(CLI::Range(1, 3600000))
+      ->capture_default_str();
+  c->add_option("--vlm-max-retries", a.opt.vlm_max_retries, "retries after a timeout, connection error, 429 or 5xx")
+      ->check(CLI::Range(0, 20))
+      ->capture_default_str();
+  c->add_option("--vlm-max-concurrency", a.opt.vlm_max_concurrency, "HTTP requests in flight per robot")
+      ->check(CLI::Range(1, 32))
+      ->capture_default_str();
+  c->add_option("--prompts", a.opt.prompts_dir, "prompts folder (default: $DVLC_PROMPTS, ./prompts, installed)");
   c->add_option("--record", a.opt.record_file, "write a JSONL transcript of every reasoner call");
   c->add_option("--replay", a.opt.replay_file, "answer from a recorded transcript");
   c->add_option("--latency", a.opt.reasoning_latency_s, "mean modelled reasoning latency per call (s)");

@@ -70,9 +70,9 @@ int serve(const ServeArgs& a) {
   server->stop();
   const auto st = server->stats();
   fmt::print("dvlc vlm-serve: stopped after {} requests: {} answered, {} bad, {} unauthorized, {} json_schema refused; "
-             "injected {} HTTP 500, {} malformed, {} out of range\n",
-             st.requests, st.answered, st.bad_requests, st.unauthorized, st.schema_refusals, st.faults_http500,
-             st.faults_malformed, st.faults_out_of_range);
+             "{} images read ({} JPEG), {} undecodable; injected {} HTTP 500, {} malformed, {} out of range\n",
+             st.requests, st.answered, st.bad_requests, st.unauthorized, st.schema_refusals, st.images,
+             st.jpeg_images, st.undecodable_images, st.faults_http500, st.faults_malformed, st.faults_out_of_range);
   for (const auto& [type, n] : st.by_prompt_type) fmt::print("  {:<45} {}\n", type, n);
   return 0;
 }

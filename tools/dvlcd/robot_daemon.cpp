@@ -34,21 +34,6 @@ long long wall_ms() {
       .count();
 }
 
-RunOptions reasoner_options(const onboard::RobotConfig& c) {
-  RunOptions o;
-  o.reasoner = onboard::reasoner_backend_name(c.reasoner.backend);
-  o.vlm_url = c.reasoner.base_url;
-  o.vlm_model = c.reasoner.model;
-  o.vlm_key_file = c.reasoner.api_key_file;
-  o.replay_file = c.reasoner.replay_file;
-  o.bbox_format = c.reasoner.bbox_format == onboard::BboxFormat::PixelsResized ? "pixels_resized"
-                  : c.reasoner.bbox_format == onboard::BboxFormat::Norm1000    ? "norm1000"
-                                                                                : "pixels";
-  o.reasoning_latency_s = c.reasoner.latency_s;
-  o.seed = static_cast<uint64_t>(c.id) + 1;
-  return o;
-}
-
 }  // namespace
 
 RobotDaemon::RobotDaemon(onboard::RobotConfig cfg, onboard::TeamConfig team) : cfg_(std::move(cfg)), team_(std::move(team)) {
@@ -380,10 +365,6 @@ json RobotDaemon::status_json(bool final) const {
          {"has_target", st.target.has_value()},
          {"bytes_sent", dds_->stats().bytes_sent},
          {"bytes_received", dds_->stats().bytes_received},
-         {"vlm_calls", reasoner_->stats().calls},
-         {"vlm_fallbacks", reasoner_->stats().fallbacks},
-         {"vlm_invalid", reasoner_->stats().invalid_replies},
-         {"reasoning_s", reasoner_->stats().latency_total_s},
          {"reasoner", reasoner_name_},
          {"policy", cfg_.policy == onboard::Policy::Dvlc ? "dvlc" : "greedy"},
          {"live_teammates", dds_->live_teammates()},
@@ -417,6 +398,7 @@ std::string RobotDaemon::status_line() const {
   const auto st = agent_->status();
   return fmt::format("{} {} steps={} team_bytes={} sim={:.0f}s", onboard::to_string(st.phase), onboard::to_string(st.mode),
                      st.steps, dds_ ? dds_->stats().bytes_sent : 0, hal::to_seconds(clock_->now()));
+  j.update(vlm_status_json(reasoner_->stats()));  // vlm_calls ... vlm_retries, reasoning_s (mission_setup.hpp)
 }
 
 }  // namespace dvlc::tools

@@ -270,10 +270,7 @@ Report run_mission(const RunOptions& opt) {
     t.id = m.robot->config().id;
     t.steps = m.agent->steps();
     t.bytes_sent = m.link->stats().bytes_sent;
-    t.vlm_calls = m.reasoner->stats().calls;
-    t.vlm_fallbacks = m.reasoner->stats().fallbacks;
-    t.vlm_invalid = m.reasoner->stats().invalid_replies;
-    t.reasoning_s = m.reasoner->stats().latency_total_s;
+    t.set_vlm(m.reasoner->stats());
     t.cycle_ms = m.agent->cycle_times().samples_ms;
     rin.robots.push_back(std::move(t));
   }

@@ -23,6 +23,16 @@ struct RunOptions {
   std::string reasoner = "builtin";  // builtin | http | replay
   std::string vlm_url, vlm_model, vlm_key_file, replay_file, record_file;
   std::string bbox_format = "pixels";  // http: pixels | pixels_resized | norm1000
+  std::string image_format = "png";    // http: png | jpeg data URLs
+  std::string prompts_dir;             // "" = $DVLC_PROMPTS, ./prompts, installed (prompt_library.hpp)
+  // The HTTP client (HttpReasonerConfig's fields and defaults).
+  int vlm_connect_timeout_ms = 5000, vlm_total_timeout_ms = 120000;
+  int vlm_max_retries = 3;
+  int vlm_max_concurrency = 2;         // worker threads per robot
+  bool vlm_structured_output = true;
+  double vlm_temperature = 0.0;
+  int vlm_max_tokens = 1024;
+  bool vlm_virtual_clock = true;       // false: a reply is handed out when it arrives (a robot on hardware)
   double reasoning_latency_s = 2.0;  // mean modelled latency per call (builtin)
   double http_latency_s = 0;         // > 0: HTTP replies after this sim time (deterministic)
   double link_latency_s = 0.05;

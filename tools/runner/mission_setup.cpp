@@ -97,6 +97,36 @@ std::optional<onboard::AgentEvent> event_from_json(const json& j) {
   }
 }
 
+void RobotTally::set_vlm(const onboard::ReasonerStats& s) {
+  vlm_calls = s.calls;
+  vlm_fallbacks = s.fallbacks;
+  vlm_invalid = s.invalid_replies;
+  vlm_prompt_tokens = s.prompt_tokens;
+  vlm_completion_tokens = s.completion_tokens;
+  vlm_retries = s.retries;
+  reasoning_s = s.latency_total_s;
+}
+
+json vlm_status_json(const onboard::ReasonerStats& s) {
+  return {{"vlm_calls", s.calls},
+          {"vlm_fallbacks", s.fallbacks},
+          {"vlm_invalid", s.invalid_replies},
+          {"vlm_prompt_tokens", s.prompt_tokens},
+          {"vlm_completion_tokens", s.completion_tokens},
+          {"vlm_retries", s.retries},
+          {"reasoning_s", s.latency_total_s}};
+}
+
+void read_vlm_status(const json& status, RobotTally& t) {
+  t.vlm_calls = status.value("vlm_calls", uint64_t{0});
+  t.vlm_fallbacks = status.value("vlm_fallbacks", uint64_t{0});
+  t.vlm_invalid = status.value("vlm_invalid", uint64_t{0});
+  t.vlm_prompt_tokens = status.value("vlm_prompt_tokens", uint64_t{0});
+  t.vlm_completion_tokens = status.value("vlm_completion_tokens", uint64_t{0});
+  t.vlm_retries = status.value("vlm_retries", uint64_t{0});
+  t.reasoning_s = status.value("reasoning_s", 0.0);
+}
+
 json mission_report(const MissionReportInput& in) {
   const sim::Scenario& sc = *in.scenario;
   const auto& score = in.score;
@@ -115,6 +145,7 @@ json mission_report(const MissionReportInput& in) {
   int total = 0;
   std::vector<double> cycle;
   for (const auto& m : in.robots) {
+  json prompt_tokens = json::object(), completion_tokens = json::object(), retries = json::object();
     const std::string id = std::to_string(m.id);
     steps[id] = m.steps;
     total += m.steps;
@@ -125,6 +156,9 @@ json mission_report(const MissionReportInput& in) {
     reasoning[id] = std::round(m.reasoning_s * 10) / 10;
     cycle.insert(cycle.end(), m.cycle_ms.begin(), m.cycle_ms.end());
   }
+    prompt_tokens[id] = m.vlm_prompt_tokens;
+    completion_tokens[id] = m.vlm_completion_tokens;
+    retries[id] = m.vlm_retries;
   r["steps"] = steps;
   r["total_steps"] = total;
   auto targets = [](const std::vector<sim::ScoredTarget>& v, const char* key, bool pos) {
@@ -148,6 +182,9 @@ json mission_report(const MissionReportInput& in) {
   r["reasoning_time_s"] = reasoning;
   std::sort(cycle.begin(), cycle.end());
   auto pct = [&](double q) { return cycle.empty() ? 0.0 : cycle[std::min(cycle.size() - 1, static_cast<size_t>(q * cycle.size()))]; };
+  r["vlm_prompt_tokens"] = prompt_tokens;          // usage of every reply (the transcript's, summed)
+  r["vlm_completion_tokens"] = completion_tokens;
+  r["vlm_retries"] = retries;                      // transport retries (timeouts, 429, 5xx)
   r["decision_cycle_ms"] = {{"p50", std::round(pct(0.5) * 100) / 100}, {"p99", std::round(pct(0.99) * 100) / 100},
                             {"samples", cycle.size()}};
   r["sim_time_s"] = std::round(in.sim_time_s * 10) / 10;

@@ -12,6 +12,7 @@
 
 #include "onboard/agent/agent_events.hpp"
 #include "onboard/daemon/team_config.hpp"
+#include "onboard/reasoning/reasoner.hpp"
 #include "sim_hal/sim_robot.hpp"
 #include "sim_hal/world/mission_scorer.hpp"
 #include "sim_hal/world/scenario.hpp"
@@ -42,9 +43,17 @@ struct RobotTally {
   int steps = 0;
   uint64_t bytes_sent = 0;
   uint64_t vlm_calls = 0, vlm_fallbacks = 0, vlm_invalid = 0;
+  uint64_t vlm_prompt_tokens = 0, vlm_completion_tokens = 0, vlm_retries = 0;
   double reasoning_s = 0;
   std::vector<double> cycle_ms;
+  void set_vlm(const onboard::ReasonerStats& s);
 };
+
+// A robot's VLM figures in its status JSON (dvlcd to the world: vlm_calls,
+// vlm_fallbacks, vlm_invalid, vlm_prompt_tokens, vlm_completion_tokens,
+// vlm_retries, reasoning_s) and back into its tally.
+nlohmann::json vlm_status_json(const onboard::ReasonerStats& s);
+void read_vlm_status(const nlohmann::json& status, RobotTally& t);
 
 struct MissionReportInput {
   const sim::Scenario* scenario = nullptr;

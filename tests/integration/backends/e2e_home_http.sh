@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # End to end (issue 4): the home mission with the HTTP backend against
 # `dvlc vlm-serve` on loopback, recorded, then replayed from the transcript;
-# the replay must give the same success, completion time and step counts.
+# the replay must give the same success, completion time and step counts
+# (and VLM figures), and the report's per-robot tokens and retries must be
+# the transcript's sums.
 #   e2e_home_http.sh DVLC_BIN OUT_DIR [--budget S] [--http-latency S] [vlm-serve fault flags...]
 # The live run uses the modelled HTTP latency (--http-latency, default 2 s of
 # sim time per reply), so its outcome does not depend on the machine's load.
@@ -63,7 +65,8 @@ if [ "$(field "$live" 'r["success"]')" != "true" ]; then
   echo "e2e: FAIL: the HTTP run did not succeed (failure_stage $(field "$live" 'r["failure_stage"]'), missing $(field "$live" 'r.get("missing")'))" >&2
   status=1
 fi
-for f in success completion_time_s steps total_steps vlm_calls vlm_fallbacks vlm_invalid_replies; do
+for f in success completion_time_s steps total_steps vlm_calls vlm_fallbacks vlm_invalid_replies \
+         vlm_prompt_tokens vlm_completion_tokens vlm_retries; do
   a=$(field "$live" "r.get('$f')")
   b=$(field "$replay" "r.get('$f')")
   if [ "$a" != "$b" ]; then
@@ -73,6 +76,29 @@ for f in success completion_time_s steps total_steps vlm_calls vlm_fallbacks vlm
     echo "e2e: $f equal in live and replay: $a"
   fi
 done
+# The report's per-robot tokens and retries are the transcript's sums.
+python3 - "$live" "$out/live/transcript.jsonl" <<'EOF' || status=1
+import collections, json, sys
+r = json.load(open(sys.argv[1]))
+s = collections.defaultdict(collections.Counter)
+for line in open(sys.argv[2]):
+    e = json.loads(line)
+    for k in ("prompt_tokens", "completion_tokens", "retries"):
+        s[k][str(e["robot"])] += e[k]
+bad = 0
+for k in ("prompt_tokens", "completion_tokens", "retries"):
+    want = {rid: s[k][rid] for rid in r["steps"]}
+    if r["vlm_" + k] != want:
+        print(f"e2e: FAIL: report vlm_{k} {r['vlm_' + k]} is not the transcript's per-robot sum {want}", file=sys.stderr)
+        bad = 1
+    else:
+        print(f"e2e: vlm_{k} per robot equal to the transcript's: {json.dumps(want)}")
+sys.exit(bad)
+EOF
+if [[ " ${faults[*]:-} " == *" --fault-http500 "* ]] && [ "$(field "$live" 'sum(r["vlm_retries"].values())')" = "0" ]; then
+  echo "e2e: FAIL: HTTP 500s were injected but the report counts no retries" >&2
+  status=1
+fi
 if [ ${#faults[@]} -gt 0 ]; then
   n=$(field "$live" 'sum(r.get("vlm_fallbacks", {}).values())')
   inv=$(field "$live" 'sum(r.get("vlm_invalid_replies", {}).values())')

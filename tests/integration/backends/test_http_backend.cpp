@@ -312,6 +312,69 @@ TEST_F(HttpBackend, RecordThenReplayGivesIdenticalReplies) {
   std::filesystem::remove_all(dir);
 }
 
+TEST_F(HttpBackend, JpegImagesAreSentAndDecodedByTheServer) {
+  const auto reqs = bt::sample_requests();
+  const ReasonerRequest& verification = reqs[7];
+  ASSERT_EQ(verification.images.size(), 2u);
+  for (auto f : {ImageFormat::Png, ImageFormat::Jpeg}) {
+    auto server = serve();
+    auto cfg = client_config(*server);
+    cfg.image_format = f;
+    auto http = client(cfg, clock_);
+    const ReasonerReply r = wait(*http, http->submit(verification), clock_);
+    ASSERT_TRUE(r.ok) << image_format_name(f) << ": " << r.error;
+    EXPECT_EQ(validate_reply(verification, r.reply, {}), "") << image_format_name(f);
+    EXPECT_EQ(r.reply, BuiltinReasoner().answer(verification).reply) << image_format_name(f);
+    const auto st = server->stats();
+    EXPECT_EQ(st.images, 2u) << image_format_name(f);
+    EXPECT_EQ(st.jpeg_images, f == ImageFormat::Jpeg ? 2u : 0u) << image_format_name(f);
+    EXPECT_EQ(st.undecodable_images, 0u) << image_format_name(f);
+    EXPECT_EQ(http->http_stats().text_only, 0u);
+    // The server counted the decoded photos' tokens.
+    EXPECT_GT(r.prompt_tokens, 2 * 640 * 480 / 784) << image_format_name(f);
+  }
+}
+
+TEST_F(HttpBackend, TokensAndRetriesSummedAsTheTranscriptRecordsThem) {
+  VlmServerConfig sc;
+  sc.faults.http500 = 0.3;
+  sc.faults.malformed = 0.2;
+  sc.faults.seed = 5;
+  auto server = serve(sc);
+  const auto dir = bt::temp_dir("http_sums");
+  const std::string path = (dir / "transcript.jsonl").string();
+  auto cfg = client_config(*server);
+  cfg.max_retries = 8;
+  ReasonerStats st;
+  {
+    std::string err;
+    auto writer = TranscriptWriter::open(path, &err);
+    ASSERT_TRUE(writer) << err;
+    ValidatingReasoner v(std::make_unique<RecordingReasoner>(client(cfg, clock_), writer,
+                                                             std::make_shared<const PromptLibrary>(prompts()), clock_),
+                         std::make_unique<BuiltinReasoner>());
+    for (int round = 0; round < 3; ++round)
+      for (const auto& q : bt::sample_requests()) wait(v, v.submit(q), clock_);
+    st = v.stats();
+  }
+  uint64_t prompt = 0, completion = 0, retries = 0, lines = 0;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line); ++lines) {
+    const Json j = Json::parse(line);
+    prompt += j["prompt_tokens"].get<uint64_t>();
+    completion += j["completion_tokens"].get<uint64_t>();
+    retries += j["retries"].get<uint64_t>();
+  }
+  EXPECT_GT(lines, 33u);  // the calls and the validator's resubmissions
+  EXPECT_GT(st.invalid_replies, 0u);
+  EXPECT_GT(retries, 0u);
+  EXPECT_EQ(st.prompt_tokens, prompt);
+  EXPECT_EQ(st.completion_tokens, completion);
+  EXPECT_EQ(st.retries, retries);
+  EXPECT_EQ(st.retries, server->stats().faults_http500);  // every 500 retried, none given up on
+  std::filesystem::remove_all(dir);
+}
+
 TEST(VlmServer, CorruptRepliesAreInvalidForEveryPromptType) {
   BuiltinReasoner b;
   for (const auto& q : bt::sample_requests()) {

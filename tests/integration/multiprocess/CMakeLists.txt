@@ -44,3 +44,21 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/daemon_labels.cmake
      "  DvlcStatus.OnceShowsARowPerRobotWithModeAndRecentMessage\n"
      "  PROPERTIES LABELS \"integration;multiprocess\" TIMEOUT 400)\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/daemon_labels.cmake)
+
+# dvlcd with the HTTP backend against a VLM server in the test: the robot
+# YAML's client settings and the report's per-robot tokens and retries.
+# Domains 60, 61.
+dvlc_test(NAME test_dvlcd_http_reasoner
+  SOURCES test_dvlcd_http_reasoner.cpp
+          ${PROJECT_SOURCE_DIR}/tools/dvlc/launch_plan.cpp
+          ${PROJECT_SOURCE_DIR}/tools/dvlc/process_group.cpp
+          ${PROJECT_SOURCE_DIR}/tools/dvlc/operator_link.cpp
+  DEPS dvlc_runner dvlc_onboard_daemon dvlc_onboard_team dvlc_onboard_reasoning dvlc_drivers_can fmt::fmt
+  LABELS "integration;multiprocess" TIMEOUT 400)
+target_compile_definitions(test_dvlcd_http_reasoner PRIVATE DVLC_BIN_DIR="$<TARGET_FILE_DIR:dvlc>"
+                           DVLC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_dvlcd_http_reasoner dvlc dvlcd dvlc-world)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/dvlcd_http_labels.cmake
+     "set_tests_properties(DvlcdHttpReasoner.YamlClientSettingsAndVlmFiguresReachTheReport\n"
+     "  PROPERTIES LABELS \"integration;multiprocess\" TIMEOUT 400)\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/dvlcd_http_labels.cmake)

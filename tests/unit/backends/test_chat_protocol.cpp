@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -89,6 +90,63 @@ TEST(ChatProtocol, ServerReadsBackWhatTheClientSends) {
   EXPECT_EQ(r.schema, response_schema(q));
   EXPECT_EQ(parse_chat_request("not json").error.empty(), false);
   EXPECT_EQ(parse_chat_request("{\"messages\": 3}").error.empty(), false);
+}
+
+TEST(ChatProtocol, JpegBodyIsReadBackByTheServerSide) {
+  const ReasonerRequest q = verification_request();
+  ChatBodyOptions o;
+  o.model = "m";
+  o.image_format = ImageFormat::Jpeg;
+  const ChatBody b = build_chat_body(q, "prompt_type: PROMPT_TYPE_VERIFICATION\nbody", o);
+  ASSERT_EQ(b.images_sent, 2);
+  const Json& parts = b.body["messages"][1]["content"];
+  for (int i = 1; i <= 2; ++i)
+    EXPECT_EQ(parts[i]["image_url"]["url"].get<std::string>().rfind("data:image/jpeg;base64,", 0), 0u);
+  // A photo-like frame (gradients and sensor noise) is several times smaller as JPEG.
+  dvlc::hal::Image photo = bt::blank(320, 240);
+  uint32_t noise = 12345;
+  for (size_t k = 0; k < photo.rgb.size(); ++k) {
+    noise = noise * 1664525u + 1013904223u;
+    photo.rgb[k] = static_cast<uint8_t>((k / 3 % 320) * 200 / 320 + (noise >> 28));
+  }
+  EXPECT_LT(jpeg_data_url(photo).size() * 2, png_data_url(photo).size());
+
+  const ChatRequest r = parse_chat_request(b.body.dump());
+  ASSERT_TRUE(r.error.empty()) << r.error;
+  EXPECT_EQ(r.undecodable_images, 0);
+  ASSERT_EQ(r.images.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    ASSERT_EQ(r.images[i].width, q.images[i].width);
+    ASSERT_EQ(r.images[i].height, q.images[i].height);
+    ASSERT_EQ(r.images[i].rgb.size(), q.images[i].rgb.size());
+    // Lossy, but close: the mean absolute difference of the channels.
+    double diff = 0;
+    for (size_t k = 0; k < q.images[i].rgb.size(); ++k) diff += std::abs(int(r.images[i].rgb[k]) - int(q.images[i].rgb[k]));
+    EXPECT_LT(diff / q.images[i].rgb.size(), 3.0) << "image " << i;
+  }
+}
+
+TEST(ChatProtocol, JpegDataUrlsDecodeToRgbInTheRightChannelOrder) {
+  dvlc::hal::Image red = bt::blank(64, 48, {220, 30, 30});
+  const std::string url = jpeg_data_url(red, 95);
+  ASSERT_EQ(url.rfind("data:image/jpeg;base64,", 0), 0u);
+  auto back = image_from_data_url(url);
+  ASSERT_TRUE(back);
+  const uint8_t* p = back->at(32, 24);
+  EXPECT_NEAR(p[0], 220, 6);
+  EXPECT_NEAR(p[1], 30, 6);
+  EXPECT_NEAR(p[2], 30, 6);
+  // image/jpg is read too; a PNG body under a JPEG type, or garbage, is not.
+  EXPECT_TRUE(image_from_data_url("data:image/jpg;base64," + url.substr(std::string("data:image/jpeg;base64,").size())));
+  const std::string png = png_data_url(red);
+  EXPECT_FALSE(image_from_data_url("data:image/jpeg;base64," + png.substr(std::string("data:image/png;base64,").size())));
+  EXPECT_FALSE(image_from_data_url("data:image/jpeg;base64,AAAA"));
+  EXPECT_FALSE(image_from_data_url("data:image/gif;base64,R0lGOD"));
+  EXPECT_TRUE(jpeg_data_url(dvlc::hal::Image{}).empty());
+  EXPECT_EQ(image_format_from_name("jpeg"), ImageFormat::Jpeg);
+  EXPECT_EQ(image_format_from_name("png"), ImageFormat::Png);
+  EXPECT_FALSE(image_format_from_name("webp"));
+  EXPECT_STREQ(image_format_name(ImageFormat::Jpeg), "jpeg");
 }
 
 TEST(ChatProtocol, CompletionParsing) {

@@ -305,6 +305,11 @@ TEST(RobotConfig, ReasonerBackends) {
   r = parse(sim_drone("reasoner: {backend: http, base_url: 'http://h/v1', model: m, bbox_format: norm1000, "
                       "connect_timeout_ms: 9000, total_timeout_ms: 5000}\n"));
   find_error(r, "must not be shorter than connect_timeout_ms");
+  r = parse(sim_drone("reasoner: {backend: http, base_url: 'http://h/v1', model: m, image_format: gif}\n"));
+  find_error(r, "reasoner.image_format: `gif` is not valid: one of png, jpeg");
+  r = parse(sim_drone("reasoner: {backend: http, base_url: 'http://h/v1', model: m, image_format: jpeg}\n"));
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  EXPECT_EQ(to_http_reasoner_config(r.config).image_format, ImageFormat::Jpeg);
 }
 
 TEST(RobotConfig, ToAgentConfig) {
