@@ -373,6 +373,7 @@ json RobotDaemon::status_json(bool final) const {
   for (size_t i = 0; i < onboard::kTeamTopicCount; ++i)
     topics[onboard::topic_name(static_cast<onboard::TeamTopic>(i))] = dds_->dds_stats().by_topic[i].bytes_sent;
   j["bytes_sent_by_topic"] = topics;
+  j.update(vlm_status_json(reasoner_->stats()));  // vlm_calls ... vlm_retries, reasoning_s (mission_setup.hpp)
   if (auth_) {
     const auto& a = auth_->auth_stats();
     j["auth"] = {{"accepted", a.accepted},   {"rejected", a.rejected()},   {"unsigned", a.unsigned_messages},
@@ -398,7 +399,6 @@ std::string RobotDaemon::status_line() const {
   const auto st = agent_->status();
   return fmt::format("{} {} steps={} team_bytes={} sim={:.0f}s", onboard::to_string(st.phase), onboard::to_string(st.mode),
                      st.steps, dds_ ? dds_->stats().bytes_sent : 0, hal::to_seconds(clock_->now()));
-  j.update(vlm_status_json(reasoner_->stats()));  // vlm_calls ... vlm_retries, reasoning_s (mission_setup.hpp)
 }
 
 }  // namespace dvlc::tools

@@ -142,10 +142,10 @@ json mission_report(const MissionReportInput& in) {
   r["budget_s"] = in.budget_s;
   json steps = json::object(), bytes = json::object(), calls = json::object(), reasoning = json::object();
   json fallbacks = json::object(), invalid = json::object();
+  json prompt_tokens = json::object(), completion_tokens = json::object(), retries = json::object();
   int total = 0;
   std::vector<double> cycle;
   for (const auto& m : in.robots) {
-  json prompt_tokens = json::object(), completion_tokens = json::object(), retries = json::object();
     const std::string id = std::to_string(m.id);
     steps[id] = m.steps;
     total += m.steps;
@@ -153,12 +153,12 @@ json mission_report(const MissionReportInput& in) {
     calls[id] = m.vlm_calls;
     fallbacks[id] = m.vlm_fallbacks;
     invalid[id] = m.vlm_invalid;
-    reasoning[id] = std::round(m.reasoning_s * 10) / 10;
-    cycle.insert(cycle.end(), m.cycle_ms.begin(), m.cycle_ms.end());
-  }
     prompt_tokens[id] = m.vlm_prompt_tokens;
     completion_tokens[id] = m.vlm_completion_tokens;
     retries[id] = m.vlm_retries;
+    reasoning[id] = std::round(m.reasoning_s * 10) / 10;
+    cycle.insert(cycle.end(), m.cycle_ms.begin(), m.cycle_ms.end());
+  }
   r["steps"] = steps;
   r["total_steps"] = total;
   auto targets = [](const std::vector<sim::ScoredTarget>& v, const char* key, bool pos) {
@@ -179,12 +179,12 @@ json mission_report(const MissionReportInput& in) {
   r["vlm_calls"] = calls;
   r["vlm_fallbacks"] = fallbacks;        // replies replaced by the built-in reasoner's
   r["vlm_invalid_replies"] = invalid;    // replies that failed validation (before retry)
-  r["reasoning_time_s"] = reasoning;
-  std::sort(cycle.begin(), cycle.end());
-  auto pct = [&](double q) { return cycle.empty() ? 0.0 : cycle[std::min(cycle.size() - 1, static_cast<size_t>(q * cycle.size()))]; };
   r["vlm_prompt_tokens"] = prompt_tokens;          // usage of every reply (the transcript's, summed)
   r["vlm_completion_tokens"] = completion_tokens;
   r["vlm_retries"] = retries;                      // transport retries (timeouts, 429, 5xx)
+  r["reasoning_time_s"] = reasoning;
+  std::sort(cycle.begin(), cycle.end());
+  auto pct = [&](double q) { return cycle.empty() ? 0.0 : cycle[std::min(cycle.size() - 1, static_cast<size_t>(q * cycle.size()))]; };
   r["decision_cycle_ms"] = {{"p50", std::round(pct(0.5) * 100) / 100}, {"p99", std::round(pct(0.99) * 100) / 100},
                             {"samples", cycle.size()}};
   r["sim_time_s"] = std::round(in.sim_time_s * 10) / 10;
