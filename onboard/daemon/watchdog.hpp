@@ -70,6 +70,8 @@ class Watchdog {
   void stop();
 
   hal::Duration period() const { return period_; }
+  // The clock checks are aged on: beat them with its now().
+  const hal::Clock& clock() const { return clock_; }
   hal::Duration ping_interval() const { return period_ / 2; }
   WatchdogStats stats() const;
 

@@ -34,8 +34,10 @@
 // participant lease ends, the presence instance of that robot turns
 // NOT_ALIVE_NO_WRITERS -> TeammateEvent::Lost; a clean shutdown disposes it
 // -> Left; a restarted robot's new presence (new incarnation) -> Joined, even
-// when it came back before its old writers expired. The agent releases the
-// lost robot's pending work (accepted assistance, claimed goal) on Lost/Left.
+// when it came back before its old writers expired. dvlcd hands Lost/Left to
+// Agent::teammate_lost(), which releases the robot's pending work at once (an
+// accepted door job is asked for again, its claimed goal is ignored); the
+// agent's own silence timer (teammate_silence_s) covers links without this.
 //
 // No threads: receive() (or poll()) takes from the readers without blocking,
 // from the agent's loop. Byte counts are serialized sample sizes, measured by

@@ -14,6 +14,9 @@
 #include <thread>
 
 #include "drivers/arm/can_arm.hpp"
+#include "drivers/can/steady_clock.hpp"
+#include "onboard/daemon/sd_notify.hpp"
+#include "onboard/daemon/watchdog.hpp"
 #include "onboard/daemon/robot_config.hpp"
 #include "sim_hal/devices/sim_can_drives.hpp"
 #include "sim_hal/world/world.hpp"
@@ -38,6 +41,7 @@ struct Slot {
   double wheel_radius = 0.1, track_width = 0.5;
   bool connected = false, live = false;
   uint64_t acked = 0;
+  uint64_t dead_at_tick = 0;  // the tick at which it was last presumed dead
   std::vector<hal::Time> camera_sent;
   json status = json::object();
   bool final_status = false;
@@ -69,7 +73,15 @@ class WorldServer {
   MissionTimeline tl_;
   uint64_t tick_ = 0;
   double budget_ = 0;
+  std::optional<double> mission_start_;  // sim s: the first robot that took up the mission
   Steady::time_point wall0_, next_progress_;
+  // systemd (Type=notify): READY once the link is up; the watchdog is fed
+  // while the main loop beats (it stalls only if the process hangs: waiting
+  // for acks is bounded by ack_timeout).
+  drivers::SteadyClock steady_;
+  onboard::SdNotifier notifier_ = onboard::SdNotifier::from_environment(true);
+  onboard::Heartbeat loop_beat_;
+  std::unique_ptr<onboard::Watchdog> watchdog_;
 };
 
 Slot* find_slot(std::vector<Slot>& v, int id) {
@@ -154,7 +166,7 @@ void WorldServer::handle(const sim::SimMessage& m) {
       break;
     case sim::SimKind::Ack:
       s->acked = std::max(s->acked, m.seq);
-      if (s->connected && !s->live && m.seq == tick_) {
+      if (s->connected && !s->live && m.seq > s->dead_at_tick) {  // acks a probe: back
         s->live = true;
         std::fprintf(stderr, "\n[dvlc-world] robot %d acks again\n", s->id);
       }
@@ -188,6 +200,8 @@ void WorldServer::handle(const sim::SimMessage& m) {
       try {
         s->status = json::parse(sim::decode_text(m.payload));
         if (s->status.value("final", false)) s->final_status = true;
+        if (const auto it = s->status.find("mission_started_s"); it != s->status.end() && it->is_number())
+          mission_start_ = std::min(mission_start_.value_or(it->get<double>()), it->get<double>());
       } catch (const std::exception&) {
       }
       break;
@@ -312,6 +326,7 @@ json WorldServer::report(double wall_s) {
     in.robots.push_back(std::move(t));
   }
   in.sim_time_s = world_->time_s();
+  in.mission_start_s = mission_start_.value_or(0.0);
   in.wall_time_s = wall_s;
   in.collisions = world_->stats().collisions;
   in.timeline = tl_.events;
@@ -346,11 +361,21 @@ int WorldServer::run() {
   auto connected = [&] {
     return std::count_if(slots_.begin(), slots_.end(), [](const Slot& s) { return s.connected; });
   };
+  if (const auto period = onboard::watchdog_period_from_environment()) {
+    watchdog_ = std::make_unique<onboard::Watchdog>(notifier_, steady_, *period);
+    // The longest a healthy loop goes without a beat: one ack wait and a tick.
+    watchdog_->add_check("world_loop", loop_beat_, hal::from_seconds(opt_.ack_timeout_s + 2.0));
+    watchdog_->start();
+  }
+  loop_beat_.beat(steady_.now());
+  notifier_.ready(fmt::format("{}: waiting for {} robots", sc_.name, slots_.size()));
   while (connected() < static_cast<long>(slots_.size()) && Steady::now() < connect_end) {
+    loop_beat_.beat(steady_.now());
     link_->wait(std::chrono::milliseconds(100));
     for (auto& m : link_->take()) handle(m);
   }
   if (connected() == 0) {
+    notifier_.stopping("no robot connected");
     std::fprintf(stderr, "dvlc-world: no robot connected within %.0f s (dvlcd --config ROBOT.yaml with hal: sim, sim.dds_domain %d)\n",
                  opt_.connect_timeout_s, opt_.link.domain_id);
     return 2;
@@ -362,10 +387,17 @@ int WorldServer::run() {
   const auto run0 = Steady::now();
   const double sim0 = world_->time_s();
   std::string end_reason = "budget";
-  while (world_->time_s() < budget_) {
+  // A robot presumed dead gets no sensor data, only a bare tick about once a
+  // second of sim time: if it was stalled rather than dead, its ack of such a
+  // probe makes it live again (a restarted daemon says hello instead).
+  const uint64_t probe_every = static_cast<uint64_t>(std::max(1L, std::lround(1.0 / opt_.control_period_s)));
+  while (world_->time_s() < budget_ + mission_start_.value_or(0.0)) {
     ++tick_;
-    for (auto& s : slots_)
-      if (s.connected) send_frame(s, tick_);
+    loop_beat_.beat(steady_.now());
+    for (auto& s : slots_) {
+      if (s.live) send_frame(s, tick_);
+      else if (s.connected && tick_ % probe_every == 0) link_->send(s.id, sim::SimKind::Tick, world_->now(), tick_, {});
+    }
     const auto deadline = Steady::now() + ack_timeout;
     for (;;) {
       for (auto& m : link_->take()) handle(m);
@@ -376,6 +408,7 @@ int WorldServer::run() {
         for (auto& s : slots_)
           if (s.live && s.acked < tick_) {
             s.live = false;
+            s.dead_at_tick = tick_;
             ++s.deaths;
             hold(s);
             std::fprintf(stderr, "\n[dvlc-world] robot %d: no ack within %.1f s: presumed dead, its body holds\n", s.id,
@@ -400,6 +433,8 @@ int WorldServer::run() {
     progress(false);
   }
   progress(true);
+  notifier_.stopping("mission over: " + end_reason);
+  if (watchdog_) watchdog_->stop();
   std::fprintf(stderr, "\n[dvlc-world] mission over (%s) at sim %.1f s\n", end_reason.c_str(), world_->time_s());
   // Final statuses (bytes sent) from every connected daemon.
   for (auto& s : slots_)

@@ -62,6 +62,17 @@ onboard::DaemonHooks RobotDaemon::hooks() {
     restore_state(hist, map);
   };
   h.status = [this] { return status_line(); };
+  // The watchdog is fed only while frames from the drives keep coming in too.
+  // The limit in simulation outlasts the world's wait for a dead robot's ack
+  // (3 s, during which no drive is stepped); the drives' own 10 ms PDOs and
+  // 100 ms heartbeats make 0.5 s a stall on hardware.
+  h.register_health = [this](onboard::Watchdog& w) {
+    if (!can_) return;
+    watchdog_clock_ = &w.clock();
+    const auto limit = cfg_.hal == onboard::HalBackend::Sim ? std::chrono::milliseconds(5000) : std::chrono::milliseconds(500);
+    w.add_check("can_rx", can_rx_beat_, limit);
+    spdlog::info("{}: watchdog also checks the CAN receive path (frames within {} ms)", cfg_.name, limit.count());
+  };
   return h;
 }
 
@@ -137,7 +148,7 @@ SetupStatus RobotDaemon::configure_sim() {
   hal_ = remote_->hal();
   if (cfg_.can) {
     const auto can = onboard::effective_can_config(cfg_);
-    auto opened = drivers::CanActuators::open(can, *clock_);
+    auto opened = drivers::CanActuators::open(can, *clock_, /*enable_when_configured=*/false);  // enabled at activate
     if (!opened.actuators) return SetupStatus::failure(cfg_.file + ": can: " + opened.status.message);
     can_ = std::move(opened.actuators);
     hal_.base = can_->base();
@@ -158,7 +169,7 @@ SetupStatus RobotDaemon::configure_hardware() {
   hal_.body_radius = me ? me->radius : 0.3;
   if (drone_) return SetupStatus::failure(cfg_.file + ": hal: hardware: no flight-controller driver exists yet for a drone");
   if (cfg_.can) {
-    auto opened = drivers::CanActuators::open(onboard::effective_can_config(cfg_), steady_);
+    auto opened = drivers::CanActuators::open(onboard::effective_can_config(cfg_), steady_, /*enable_when_configured=*/false);
     if (!opened.actuators) return SetupStatus::failure(cfg_.file + ": can: " + opened.status.message);
     can_ = std::move(opened.actuators);
     hal_.base = can_->base();
@@ -202,13 +213,18 @@ SetupStatus RobotDaemon::activate() {
   started_wall_ = std::chrono::steady_clock::now();
   std::printf("LIFECYCLE robot=%d active wall_ms=%lld\n", cfg_.id, wall_ms());  // for the SIGTERM test
   std::fflush(stdout);
-  // The CAN drives are enabled by CanActuators::poll() once configured; the
-  // agent moves nothing before a mission.
+  // The CAN drives were configured (they report) but held disabled while
+  // inactive; enabled now (at once, or as soon as their configuration ends).
+  // The agent moves nothing before a mission.
+  if (can_) {
+    can_->enable();
+    spdlog::info("{}: CAN drives enabled ({})", cfg_.name, can_->status());
+  }
   return SetupStatus::success();
 }
 
 void RobotDaemon::cycle() {
-  if (can_) can_->poll();
+  if (can_) poll_can();
   if (pending_mission_) {
     agent_->start_mission(*pending_mission_);
     pending_mission_.reset();
@@ -269,11 +285,18 @@ void RobotDaemon::step(hal::Time now) {
     }
     return;
   }
-  if (can_) can_->poll(now);
+  if (can_) poll_can();
   if (now >= next_cycle_) {
     cycle();
     next_cycle_ = now + kAgentPeriod;
   }
+}
+
+void RobotDaemon::poll_can() {
+  can_->poll();
+  const uint64_t in = can_->master().stats().frames_in;
+  if (in > can_frames_seen_ && watchdog_clock_) can_rx_beat_.beat(watchdog_clock_->now());
+  can_frames_seen_ = in;
 }
 
 void RobotDaemon::poll_teammates() {
@@ -283,6 +306,7 @@ void RobotDaemon::poll_teammates() {
     std::printf("TEAMMATE robot=%d event=%s wall_ms=%lld sim_s=%.2f\n", e.robot, onboard::to_string(e.kind), wall_ms(),
                 hal::to_seconds(clock_->now()));
     std::fflush(stdout);
+    if (agent_ && e.kind != onboard::TeammateEvent::Kind::Joined) agent_->teammate_lost(e.robot);
   }
 }
 
@@ -362,6 +386,7 @@ json RobotDaemon::status_json(bool final) const {
          {"mode", onboard::to_string(st.mode)},
          {"phase", onboard::to_string(st.phase)},
          {"done", agent_->done()},
+         {"mission_started_s", agent_->mission_started_s() ? json(*agent_->mission_started_s()) : json()},
          {"has_target", st.target.has_value()},
          {"bytes_sent", dds_->stats().bytes_sent},
          {"bytes_received", dds_->stats().bytes_received},

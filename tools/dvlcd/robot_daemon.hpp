@@ -52,6 +52,7 @@ class RobotDaemon {
   void apply_saved_state();  // into the agent just built
   void on_event(const onboard::AgentEvent& e);
   void poll_teammates();
+  void poll_can();  // the CAN master (on its own clock), and the can_rx heartbeat when frames came in
   void log_rejections();  // authenticated team link: what it rejected since the last call
   onboard::TeamLink& team_link() { return *link_; }
   nlohmann::json status_json(bool final) const;
@@ -65,6 +66,11 @@ class RobotDaemon {
   hal::RobotHal hal_;
   std::unique_ptr<sim::RemoteRobot> remote_;
   std::unique_ptr<drivers::CanActuators> can_;
+  // Beaten whenever the CAN master took frames in (the watchdog's can_rx
+  // check, on the watchdog's clock; null until the shell registers it).
+  onboard::Heartbeat can_rx_beat_;
+  const hal::Clock* watchdog_clock_ = nullptr;
+  uint64_t can_frames_seen_ = 0;
   std::vector<std::unique_ptr<hal::Camera>> cameras_;
   std::unique_ptr<hal::Lidar> lidar_;
   std::unique_ptr<hal::PoseSource> pose_;

@@ -138,7 +138,10 @@ json mission_report(const MissionReportInput& in) {
   r["reasoner"] = in.reasoner;
   r["instruction"] = sc.mission.instruction;
   r["success"] = score.success;
-  r["completion_time_s"] = score.completion_time_s ? json(std::round(*score.completion_time_s * 10) / 10) : json();
+  r["completion_time_s"] = score.completion_time_s
+                               ? json(std::round((*score.completion_time_s - in.mission_start_s) * 10) / 10)
+                               : json();
+  if (in.mission_start_s > 0) r["mission_start_s"] = std::round(in.mission_start_s * 10) / 10;
   r["budget_s"] = in.budget_s;
   json steps = json::object(), bytes = json::object(), calls = json::object(), reasoning = json::object();
   json fallbacks = json::object(), invalid = json::object();

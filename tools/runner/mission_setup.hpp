@@ -63,6 +63,10 @@ struct MissionReportInput {
   sim::MissionScore score;
   std::vector<RobotTally> robots;
   double sim_time_s = 0, wall_time_s = 0;
+  // Sim time at which the team took up the mission. The in-process runner
+  // gives it at 0; separate daemons get it from `dvlc mission` a few seconds
+  // after the world starts, and completion time counts from then.
+  double mission_start_s = 0;
   uint64_t collisions = 0;
   nlohmann::json timeline = nlohmann::json::array();
 };

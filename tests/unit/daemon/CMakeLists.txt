@@ -1,11 +1,16 @@
 dvlc_test(NAME test_daemon_notify SOURCES test_sd_notify.cpp DEPS dvlc_onboard_daemon dvlc_drivers_can)
 dvlc_test(NAME test_daemon_lifecycle SOURCES test_lifecycle.cpp DEPS dvlc_onboard_daemon)
 dvlc_test(NAME test_robot_config SOURCES test_robot_config.cpp DEPS dvlc_onboard_daemon)
+dvlc_test(NAME test_motion_limits SOURCES test_motion_limits.cpp DEPS dvlc_onboard_daemon dvlc_onboard_agent)
 dvlc_test(NAME test_saved_agent_state SOURCES test_saved_agent_state.cpp DEPS dvlc_onboard_daemon)
 dvlc_test(NAME test_dvlcd_process SOURCES test_dvlcd_process.cpp DEPS nlohmann_json::nlohmann_json LABELS "unit;sigterm" TIMEOUT 60)
 target_compile_definitions(test_dvlcd_process PRIVATE DVLCD_BINARY="$<TARGET_FILE:dvlcd>")
 target_include_directories(test_dvlcd_process PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_dvlcd_process dvlcd)
+dvlc_test(NAME test_dvlc_world_process SOURCES test_dvlc_world_process.cpp LABELS "unit;sigterm" TIMEOUT 60)
+target_compile_definitions(test_dvlc_world_process PRIVATE DVLC_WORLD_BINARY="$<TARGET_FILE:dvlc-world>")
+target_include_directories(test_dvlc_world_process PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_dvlc_world_process dvlc-world)
 
 # dvlcd --check-config on every YAML shipped in config/ (robot files, the team
 # file, the scenarios), and on broken ones of each kind.

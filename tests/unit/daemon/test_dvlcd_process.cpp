@@ -114,3 +114,56 @@ TEST(DvlcdProcess, InvalidConfigExitsWithExConfig) {
   fs::remove(bad);
   fs::remove(log);
 }
+
+// A manipulator whose CAN drives never answer (no world steps them): the
+// control loop runs, but the watchdog's can_rx check goes stale, so the pings
+// stop and STATUS= names the check. (hal: sim allows 5 s without frames.)
+TEST(DvlcdProcess, WatchdogStopsWhenNoCanFramesComeIn) {
+  const fs::path dir = fs::temp_directory_path() / ("dvlcd_canrx_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // The shipped file with absolute paths and a bus of its own (no other test's drives on it).
+  std::string yaml = slurp("config/robots/manipulator2_sim.yaml");
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = yaml.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    yaml.replace(at, from.size(), to);
+  };
+  const std::string cfg_dir = fs::absolute("config").string();
+  replace("file: ../team.yaml", "file: " + cfg_dir + "/team.yaml");
+  replace("cyclonedds_config: ../cyclonedds.xml", "cyclonedds_config: " + cfg_dir + "/cyclonedds.xml");
+  replace("prompts_dir: ../../prompts", "prompts_dir: " + fs::absolute("prompts").string());
+  replace("udp:239.0.0.2:20002", "udp:239.0.0.2:" + std::to_string(21000 + ::getpid() % 4000));
+  replace("dds_domain: 0", "dds_domain: " + std::to_string(40 + ::getpid() % 50));
+  if (HasFatalFailure()) return;
+  const fs::path config = dir / "manipulator2_sim.yaml";
+  std::ofstream(config) << yaml;
+
+  dvlc::test::NotifyListener sd("@dvlcd-canrx-" + std::to_string(::getpid()));
+  ASSERT_TRUE(sd.ok());
+  const fs::path log = dir / "dvlcd.log";
+  const pid_t pid = spawn({DVLCD_BINARY, "--config", config.string()},
+                          {"NOTIFY_SOCKET=" + sd.name(), "WATCHDOG_USEC=400000", "STATE_DIRECTORY=" + dir.string()},
+                          log);
+  std::vector<std::string> seen;
+  ASSERT_TRUE(wait_for(sd, "READY=1", seen, 10000ms)) << slurp(log);
+  // Pings while the check is young, then a STATUS naming can_rx.
+  std::vector<std::string> status;
+  const auto end = std::chrono::steady_clock::now() + 9s;
+  bool stale = false;
+  while (!stale && std::chrono::steady_clock::now() < end)
+    for (auto& m : sd.drain(50ms)) {
+      seen.push_back(m);
+      if (m.rfind("STATUS=", 0) == 0 && m.find("can_rx") != std::string::npos) stale = true;
+    }
+  EXPECT_TRUE(stale) << slurp(log);
+  int pings_after = 0;
+  const auto quiet_end = std::chrono::steady_clock::now() + 1500ms;
+  while (std::chrono::steady_clock::now() < quiet_end)
+    for (auto& m : sd.drain(50ms)) pings_after += m.find("WATCHDOG=1") != std::string::npos;
+  EXPECT_EQ(pings_after, 0) << "pinged with the CAN receive path stale";
+  ::kill(pid, SIGTERM);
+  EXPECT_EQ(wait_exit(pid, std::chrono::seconds(10)), 0) << slurp(log);
+  EXPECT_NE(slurp(log).find("watchdog also checks the CAN receive path"), std::string::npos) << slurp(log);
+  fs::remove_all(dir);
+}
