@@ -44,6 +44,8 @@ class Flight {
   virtual ActuatorState state() const = 0;
   virtual double max_speed() const = 0;
   virtual double max_accel() const = 0;
+  // Fault text when state() == Fault.
+  virtual std::string fault() const { return {}; }
 };
 
 constexpr int kArmJoints = 6;

@@ -1,3 +1,5 @@
 dvlc_test(NAME test_vlp16 SOURCES test_vlp16.cpp DEPS dvlc_drivers_lidar)
 dvlc_test(NAME test_udp_odometry SOURCES test_udp_odometry.cpp DEPS dvlc_drivers_odometry)
 dvlc_test(NAME test_video_capture_camera SOURCES test_video_capture_camera.cpp DEPS dvlc_drivers_camera ${OpenCV_LIBS})
+dvlc_test(NAME test_mavlink_codec SOURCES test_mavlink_codec.cpp DEPS dvlc_drivers_flight)
+dvlc_test(NAME test_mavlink_flight SOURCES test_mavlink_flight.cpp DEPS dvlc_drivers_flight)
