@@ -20,6 +20,27 @@ reasoner:
   max_concurrency: 2                    # requests in flight for this robot
   image_format: png                     # or jpeg: smaller requests over the radio link
   bbox_format: pixels_resized
+flight:                                 # the autopilot (PX4 or ArduPilot) over MAVLink 2 on UDP
+  driver: mavlink
+  bind: 0.0.0.0
+  port: 14540                           # where the autopilot's MAVLink reaches this computer
+  autopilot: 127.0.0.1:14580            # where setpoints go; leave out to answer its heartbeat's sender
+  # PX4 SITL (make px4_sitl gz_x500): its onboard link sends to 14540 and listens on 14580, as above.
+  # A real autopilot on a serial port (TELEM2): run mavlink-router (or MAVProxy) on this computer, e.g.
+  #   mavlink-routerd -e 127.0.0.1:14540 /dev/ttyAMA0:921600
+  #   mavproxy.py --master=/dev/ttyAMA0,921600 --out=udp:127.0.0.1:14540
+  # and leave `autopilot:` out: dvlcd answers the port the router sends from. PX4 over Ethernet:
+  # the vehicle's address and its MAVLink port (mavlink start -u ... -o 14540 -t <this host>).
+  system_id: 1                          # the vehicle's system id (MAV_SYS_ID / SYSID_THISMAV)
+  component_id: 191                     # ours: MAV_COMP_ID_ONBOARD_COMPUTER
+  target_system: 1
+  target_component: 1                   # the autopilot
+  frame: local_ned                      # our world x/y must be the autopilot's east/north; otherwise body_ned
+  setpoint_rate_hz: 20
+  heartbeat_timeout_ms: 1500
+  command_timeout_ms: 500               # no command from the agent for this long: zero velocity
+  # dvlcd neither arms nor takes off: the pilot does, then switches to OFFBOARD (PX4) or GUIDED
+  # (ArduPilot) to hand over; dvlcd streams setpoints from start-up so the switch is accepted.
 sensors:
   lidar:
     driver: vlp16

@@ -4,6 +4,13 @@
 
 namespace dvlc::drivers::mavlink {
 
+namespace {
+
+// -v, without a negative zero on the wire.
+float neg(double v) { return v == 0 ? 0.0f : static_cast<float>(-v); }
+
+}  // namespace
+
 const char* setpoint_frame_name(SetpointFrame f) { return f == SetpointFrame::BodyNed ? "body_ned" : "local_ned"; }
 
 SetPositionTargetLocalNed velocity_setpoint(const WorldVelocity& v, SetpointFrame frame, double heading,
@@ -23,8 +30,8 @@ SetPositionTargetLocalNed velocity_setpoint(const WorldVelocity& v, SetpointFram
     m.vx = static_cast<float>(v.vx * c + v.vy * s);  // forward
     m.vy = static_cast<float>(v.vx * s - v.vy * c);  // right
   }
-  m.vz = static_cast<float>(-v.vz);  // down
-  m.yaw_rate = static_cast<float>(-v.yaw_rate);
+  m.vz = neg(v.vz);  // down
+  m.yaw_rate = neg(v.yaw_rate);
   return m;
 }
 

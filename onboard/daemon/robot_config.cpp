@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kTopKeys{"id",          "name",     "hal", "team",    "sim",    "state_dir",
-                                        "prompts_dir", "reasoner", "can", "sensors", "limits", "agent"};
+                                        "prompts_dir", "reasoner", "can", "sensors", "limits", "agent",
+                                        "flight"};
 const std::vector<std::string> kTeamKeys{"file", "dds_domain", "cyclonedds_config", "fleet_key_file"};
 const std::vector<std::string> kSimKeys{"dds_domain", "world_timeout_s", "actuators"};
 const std::vector<std::string> kReasonerKeys{"backend",          "base_url",    "model",      "api_key_file",
@@ -85,6 +86,13 @@ struct Parser {
       r.error(root, "can", "missing: a mobile manipulator drives its base and arm over CAN (can.bus, can.base, can.arm)");
     }
     sensors(root["sensors"]);
+    const std::string type = member ? member->description.robot_type : "";
+    if (const YAML::Node n = root["flight"]) {
+      parse_flight_section(r, n, hardware(), type, c().sensors, c().flight);
+    } else if (hardware() && type == "drone") {
+      r.error(root, "flight", "missing: a drone on hal: hardware flies through its autopilot (flight: {driver: mavlink, "
+                              "port: 14540, autopilot: 127.0.0.1:14580} for PX4 SITL)");
+    }
     limits(root["limits"]);
     if (const YAML::Node n = root["agent"]) agent(n);
   }

@@ -18,6 +18,9 @@
 //              bbox_format: pixels|pixels_resized|norm1000, image_format: png|jpeg, structured_output,
 //              temperature, max_tokens, replay_file, latency_s}
 //   can: {...}                 # drivers/canopen/can_config.hpp, checked key by key
+//   flight: {driver: mavlink, bind, port, autopilot: HOST:PORT, system_id, component_id,
+//            target_system, target_component, frame: local_ned|body_ned, setpoint_rate_hz,
+//            heartbeat_timeout_ms, command_timeout_ms}   # a drone on hal: hardware (required there)
 //   sensors:
 //     lidar: {driver: sim|vlp16, bind, port, min_range, max_range, mount_height}
 //     cameras: [{name, device | url, yaw_offset_deg, hfov_deg, width, height, mount_height}]
@@ -41,6 +44,7 @@ enum class HalBackend { Sim, Hardware };
 enum class ReasonerBackend { Builtin, Http, Replay };
 enum class LidarDriver { Sim, Vlp16 };
 enum class OdometrySource { Sim, Udp };
+enum class FlightFrame { LocalNed, BodyNed };
 
 struct TeamLinkSettings {
   std::string file;               // team.yaml (resolved path)
@@ -101,6 +105,20 @@ struct SensorSettings {
   OdometrySettings odometry;
 };
 
+// A drone's autopilot over MAVLink 2 on UDP (drivers/flight/mavlink_flight.hpp).
+struct FlightSettings {
+  std::string bind = "0.0.0.0";
+  int port = 14540;            // where the autopilot (or mavlink-router) sends
+  std::string autopilot_host;  // "" = reply to where the autopilot's heartbeat comes from
+  int autopilot_port = 0;
+  int system_id = 1, component_id = 191;    // ours (191 = MAV_COMP_ID_ONBOARD_COMPUTER)
+  int target_system = 1, target_component = 1;
+  FlightFrame frame = FlightFrame::LocalNed;
+  double setpoint_rate_hz = 20;
+  int heartbeat_timeout_ms = 1500;
+  int command_timeout_ms = 500;
+};
+
 struct MotionLimits {
   std::optional<Geofence> geofence;
   double max_speed = 0;     // m/s; default: the team file's max_speed
@@ -118,6 +136,7 @@ struct RobotConfig {
   std::string prompts_dir;
   ReasonerSettings reasoner;
   std::optional<drivers::canopen::CanConfig> can;
+  std::optional<FlightSettings> flight;
   SensorSettings sensors;
   MotionLimits limits;
   Policy policy = Policy::Dvlc;

@@ -6,6 +6,7 @@
 
 #include "drivers/canopen/can_config.hpp"
 #include "onboard/daemon/config_reader.hpp"
+#include "onboard/daemon/robot_config.hpp"
 
 namespace dvlc::onboard {
 
@@ -16,5 +17,10 @@ std::string check_can_bus_uri(const std::string& uri, bool hardware);
 // Checks and reads `can:`; `out` is set only when the section is valid.
 void parse_can_section(ConfigReader& r, const YAML::Node& can, bool hardware, const std::string& robot_type,
                        std::optional<drivers::canopen::CanConfig>& out);
+
+// Checks and reads `flight:` (robot_config_flight.cpp), after `sensors:` (its
+// port against theirs); `out` is set only when the section is valid.
+void parse_flight_section(ConfigReader& r, const YAML::Node& flight, bool hardware, const std::string& robot_type,
+                          const SensorSettings& sensors, std::optional<FlightSettings>& out);
 
 }  // namespace dvlc::onboard

@@ -29,6 +29,29 @@ constexpr hal::Duration kStatusPeriod = 1s;     // status to the world (sim time
 constexpr auto kHelloPeriod = 1s;               // wall, until the world answers
 constexpr auto kWorldSilence = 3s;              // wall without a tick: hello again
 
+// The flight driver's settings from the robot YAML: its limits are the motion limits'.
+drivers::MavlinkFlightConfig mavlink_config(const onboard::FlightSettings& f, const onboard::RobotConfig& cfg,
+                                            const onboard::TeamMember* me) {
+  drivers::MavlinkFlightConfig m;
+  m.bind_address = f.bind;
+  m.port = static_cast<uint16_t>(f.port);
+  m.autopilot_address = f.autopilot_host;
+  m.autopilot_port = static_cast<uint16_t>(f.autopilot_port);
+  m.system_id = static_cast<uint8_t>(f.system_id);
+  m.component_id = static_cast<uint8_t>(f.component_id);
+  m.target_system = static_cast<uint8_t>(f.target_system);
+  m.target_component = static_cast<uint8_t>(f.target_component);
+  m.frame = f.frame == onboard::FlightFrame::BodyNed ? drivers::mavlink::SetpointFrame::BodyNed
+                                                     : drivers::mavlink::SetpointFrame::LocalNed;
+  m.setpoint_period = hal::from_seconds(1.0 / f.setpoint_rate_hz);
+  m.heartbeat_timeout = std::chrono::milliseconds(f.heartbeat_timeout_ms);
+  m.command_timeout = std::chrono::milliseconds(f.command_timeout_ms);
+  m.max_speed = cfg.limits.max_speed > 0 ? cfg.limits.max_speed : (me ? me->max_speed : 1.0);
+  m.max_yaw_rate = cfg.limits.max_yaw_rate;
+  m.max_accel = me ? me->max_accel : 1.0;
+  return m;
+}
+
 long long wall_ms() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
       .count();
@@ -167,7 +190,18 @@ SetupStatus RobotDaemon::configure_hardware() {
   hal_.clock = &steady_;
   const auto* me = team_.find(cfg_.id);
   hal_.body_radius = me ? me->radius : 0.3;
-  if (drone_) return SetupStatus::failure(cfg_.file + ": hal: hardware: no flight-controller driver exists yet for a drone");
+  if (drone_) {  // the autopilot over MAVLink; the pose still comes from the odometry input below
+    if (!cfg_.flight) return SetupStatus::failure(cfg_.file + ": flight: missing (a drone on hal: hardware needs it)");
+    SetupStatus fs;
+    flight_.reset();  // its port, before a second configure binds it again
+    flight_ = drivers::MavlinkFlight::open(mavlink_config(*cfg_.flight, cfg_, me), steady_, fs, [this]() -> std::optional<double> {
+      const auto p = pose_ ? pose_->latest() : std::nullopt;
+      return p ? std::optional<double>(p->pose.yaw) : std::nullopt;
+    });
+    if (!flight_) return SetupStatus::failure(cfg_.file + ": " + fs.message);
+    hal_.flight = flight_.get();
+    spdlog::info("{}: {}", cfg_.name, flight_->status());
+  }
   if (cfg_.can) {
     auto opened = drivers::CanActuators::open(onboard::effective_can_config(cfg_), steady_, /*enable_when_configured=*/false);
     if (!opened.actuators) return SetupStatus::failure(cfg_.file + ": can: " + opened.status.message);
@@ -286,6 +320,7 @@ void RobotDaemon::step(hal::Time now) {
     return;
   }
   if (can_) poll_can();
+  if (flight_) poll_flight();
   if (now >= next_cycle_) {
     cycle();
     next_cycle_ = now + kAgentPeriod;
@@ -297,6 +332,19 @@ void RobotDaemon::poll_can() {
   const uint64_t in = can_->master().stats().frames_in;
   if (in > can_frames_seen_ && watchdog_clock_) can_rx_beat_.beat(watchdog_clock_->now());
   can_frames_seen_ = in;
+}
+
+void RobotDaemon::poll_flight() {
+  constexpr hal::Duration kFaultReminder = 30s;
+  flight_->poll();
+  const auto now = steady_.now();
+  const std::string note = flight_->link_summary();
+  const bool fault = flight_->state() == hal::ActuatorState::Fault;
+  if (note == flight_note_ && !(fault && now - flight_warned_ >= kFaultReminder)) return;
+  if (fault) spdlog::warn("{}: {}", cfg_.name, flight_->fault());
+  else spdlog::info("{}: {}", cfg_.name, note);
+  flight_note_ = note;
+  flight_warned_ = now;
 }
 
 void RobotDaemon::poll_teammates() {
@@ -326,6 +374,7 @@ void RobotDaemon::quick_stop() {
   if (hal_.base) hal_.base->stop();
   if (hal_.arm) hal_.arm->stop();
   if (can_) can_->poll();
+  if (flight_) flight_->poll();  // the hover goes out now
   if (remote_) {
     remote_->finish_tick();  // the hover/stop with the open tick, if any
     remote_->send_status(status_json(true).dump());
@@ -423,7 +472,8 @@ std::string RobotDaemon::status_line() const {
   if (!agent_) return "configuring";
   const auto st = agent_->status();
   return fmt::format("{} {} steps={} team_bytes={} sim={:.0f}s", onboard::to_string(st.phase), onboard::to_string(st.mode),
-                     st.steps, dds_ ? dds_->stats().bytes_sent : 0, hal::to_seconds(clock_->now()));
+                     st.steps, dds_ ? dds_->stats().bytes_sent : 0, hal::to_seconds(clock_->now())) +
+         (flight_ ? std::string(" flight=") + hal::to_string(flight_->state()) : "");
 }
 
 }  // namespace dvlc::tools

@@ -17,6 +17,7 @@
 #include "drivers/arm/can_actuators.hpp"
 #include "drivers/can/realtime_clock.hpp"
 #include "drivers/can/steady_clock.hpp"
+#include "drivers/flight/mavlink_flight.hpp"
 #include "onboard/agent/agent.hpp"
 #include "onboard/daemon/daemon_shell.hpp"
 #include "onboard/daemon/robot_config.hpp"
@@ -53,6 +54,7 @@ class RobotDaemon {
   void on_event(const onboard::AgentEvent& e);
   void poll_teammates();
   void poll_can();  // the CAN master (on its own clock), and the can_rx heartbeat when frames came in
+  void poll_flight();  // the MAVLink autopilot link; logs when what it reports changes
   void log_rejections();  // authenticated team link: what it rejected since the last call
   onboard::TeamLink& team_link() { return *link_; }
   nlohmann::json status_json(bool final) const;
@@ -66,6 +68,9 @@ class RobotDaemon {
   hal::RobotHal hal_;
   std::unique_ptr<sim::RemoteRobot> remote_;
   std::unique_ptr<drivers::CanActuators> can_;
+  std::unique_ptr<drivers::MavlinkFlight> flight_;  // a drone on hal: hardware
+  std::string flight_note_;  // the autopilot link's last logged summary, and when (a fault is repeated)
+  hal::Time flight_warned_{0};
   // Beaten whenever the CAN master took frames in (the watchdog's can_rx
   // check, on the watchdog's clock; null until the shell registers it).
   onboard::Heartbeat can_rx_beat_;

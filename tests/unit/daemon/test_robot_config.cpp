@@ -383,3 +383,93 @@ TEST(ConfigReader, ClosestKey) {
   EXPECT_EQ(closest_key("cam", {"cameras", "lidar"}), "cameras");
   EXPECT_EQ(Range::open_closed(0, 2).text(), "(0, 2]");
 }
+
+namespace {
+
+// A drone on hal: hardware with every section but `flight:`, which `flight` adds.
+std::string hardware_drone(const std::string& flight) {
+  return "id: 0\nhal: hardware\nteam: {file: " + kTeam + "}\nprompts_dir: " + kPrompts + "\nstate_dir: " +
+         (kDir / "state").string() +
+         "\nsensors:\n  lidar: {driver: vlp16, port: 2368}\n  cameras: [{name: front, device: /dev/video0}]\n"
+         "  odometry: {source: udp, port: 9870}\n" + flight;
+}
+
+}  // namespace
+
+TEST(RobotConfig, FlightSectionOfAHardwareDrone) {
+  auto r = parse(hardware_drone("flight:\n  driver: mavlink\n  bind: 127.0.0.1\n  port: 14541\n"
+                                "  autopilot: 192.168.1.10:14580\n  system_id: 2\n  component_id: 195\n"
+                                "  target_system: 2\n  target_component: 0\n  frame: body_ned\n"
+                                "  setpoint_rate_hz: 30\n  heartbeat_timeout_ms: 2000\n  command_timeout_ms: 300\n"));
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  ASSERT_TRUE(r.config.flight.has_value());
+  const auto& f = *r.config.flight;
+  EXPECT_EQ(f.bind, "127.0.0.1");
+  EXPECT_EQ(f.port, 14541);
+  EXPECT_EQ(f.autopilot_host, "192.168.1.10");
+  EXPECT_EQ(f.autopilot_port, 14580);
+  EXPECT_EQ(f.system_id, 2);
+  EXPECT_EQ(f.component_id, 195);
+  EXPECT_EQ(f.target_system, 2);
+  EXPECT_EQ(f.target_component, 0);
+  EXPECT_EQ(f.frame, FlightFrame::BodyNed);
+  EXPECT_EQ(f.setpoint_rate_hz, 30);
+  EXPECT_EQ(f.heartbeat_timeout_ms, 2000);
+  EXPECT_EQ(f.command_timeout_ms, 300);
+  // The defaults: PX4 SITL's ports, system 1, our component 191, the local NED frame at 20 Hz.
+  r = parse(hardware_drone("flight: {driver: mavlink}\n"));
+  ASSERT_TRUE(r.ok()) << r.errors.front();
+  EXPECT_EQ(r.config.flight->port, 14540);
+  EXPECT_EQ(r.config.flight->autopilot_host, "");  // answer the heartbeat's sender
+  EXPECT_EQ(r.config.flight->component_id, 191);
+  EXPECT_EQ(r.config.flight->target_component, 1);
+  EXPECT_EQ(r.config.flight->frame, FlightFrame::LocalNed);
+  EXPECT_EQ(r.config.flight->setpoint_rate_hz, 20);
+  EXPECT_EQ(r.config.flight->heartbeat_timeout_ms, 1500);
+}
+
+TEST(RobotConfig, FlightSectionIsRequiredForADroneOnHardwareOnly) {
+  auto r = parse(hardware_drone(""));
+  auto e = find_error(r, "flight: missing: a drone on hal: hardware flies through its autopilot");
+  EXPECT_EQ(line_of(e), 1) << e;
+  r = parse(sim_drone("flight: {driver: mavlink}\n"));
+  e = find_error(r, "flight: only with hal: hardware");
+  EXPECT_EQ(line_of(e), 7) << e;
+  EXPECT_FALSE(r.config.flight.has_value());
+  r = parse(sim_drone("flight: {driver: mavlink}\n" + kManipulatorCan, 2));
+  find_error(r, "flight: only for a drone (this robot is a mobile_manipulator in the team file)");
+  EXPECT_TRUE(parse(sim_drone()).ok());  // a drone in simulation needs none
+}
+
+TEST(RobotConfig, FlightValuesAreCheckedWithTheirLines) {
+  const auto r = parse(hardware_drone("flight:\n"                                  // line 10
+                                      "  driver: px4\n"                            // 11
+                                      "  bind: localhost\n"                        // 12
+                                      "  port: 2368\n"                             // 13
+                                      "  autopilot: autopilot.local:14580\n"       // 14
+                                      "  component_id: 1\n"                        // 15
+                                      "  frame: enu\n"                             // 16
+                                      "  setpoint_rate_hz: 5\n"                    // 17
+                                      "  heartbeat_timeout: 1500\n"                // 18
+                                      "  command_timeout_ms: 50\n"));              // 19
+  EXPECT_FALSE(r.config.flight.has_value());
+  EXPECT_EQ(line_of(find_error(r, "flight.driver: `px4` is not valid: one of mavlink")), 11);
+  EXPECT_EQ(line_of(find_error(r, "flight.bind: `localhost` is not an IPv4 address")), 12);
+  EXPECT_EQ(line_of(find_error(r, "flight.port: 2368 is also sensors.lidar.port")), 13);
+  EXPECT_EQ(line_of(find_error(r, "flight.autopilot: `autopilot.local:14580` is not IPV4:PORT")), 14);
+  EXPECT_EQ(line_of(find_error(r, "flight.component_id: 1 is the autopilot's own")), 15);
+  EXPECT_EQ(line_of(find_error(r, "flight.frame: `enu` is not valid: one of local_ned, body_ned")), 16);
+  EXPECT_EQ(line_of(find_error(r, "flight.setpoint_rate_hz: 5 is out of range: must be in [10, 100]")), 17);
+  const auto typo = find_error(r, "flight.heartbeat_timeout");
+  EXPECT_EQ(line_of(typo), 18);
+  EXPECT_NE(typo.find("heartbeat_timeout_ms"), std::string::npos) << typo;
+  EXPECT_EQ(line_of(find_error(r, "flight.command_timeout_ms: 50 is out of range: must be in [200, 5000]")), 19);
+
+  auto r2 = parse(hardware_drone("flight: {driver: mavlink, port: 9870, autopilot: 127.0.0.1:9870}\n"));
+  find_error(r2, "flight.port: 9870 is also sensors.odometry.port");
+  find_error(r2, "dvlcd would send its setpoints to itself");
+  r2 = parse(hardware_drone("flight: {port: 14540}\n"));
+  find_error(r2, "flight.driver: missing (required): one of mavlink");
+  r2 = parse(hardware_drone("flight: mavlink\n"));
+  find_error(r2, "flight: must be a mapping");
+}

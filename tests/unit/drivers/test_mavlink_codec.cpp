@@ -375,6 +375,10 @@ TEST(VelocitySetpoint, EnuWorldToNed) {
   EXPECT_FLOAT_EQ(l.yaw_rate, -0.3f);  // clockwise-positive about down
   EXPECT_EQ(l.time_boot_ms, 77u);
   EXPECT_EQ(l.x, 0.0f);
+  // Hover: zeros, none of them negative (-0.0f would go out as 00 00 00 80).
+  const auto z = velocity_setpoint({}, SetpointFrame::LocalNed, 0.0, {1, 1}, 0);
+  EXPECT_FALSE(std::signbit(z.vz));
+  EXPECT_FALSE(std::signbit(z.yaw_rate));
 
   // Body frame: facing north (heading +90 deg from east), flying east = to the right.
   const double north = std::numbers::pi / 2;
