@@ -197,10 +197,24 @@ void Agent::ingest_sensors() {
 }
 
 hal::Pose Agent::pose_at(hal::Time t) const {
-  const hal::PoseStamped* best = nullptr;
-  for (const auto& p : pose_history_)
-    if (!best || std::llabs((p.stamp - t).count()) < std::llabs((best->stamp - t).count())) best = &p;
-  return best ? best->pose : pose_;
+  if (pose_history_.empty()) return pose_;
+  if (t <= pose_history_.front().stamp) return pose_history_.front().pose;
+  if (t >= pose_history_.back().stamp) return pose_history_.back().pose;
+  // Between the two poses that bracket t, linearly (yaw the short way round).
+  for (size_t i = 1; i < pose_history_.size(); ++i) {
+    const auto& b = pose_history_[i];
+    if (b.stamp < t) continue;
+    const auto& a = pose_history_[i - 1];
+    const double span = static_cast<double>((b.stamp - a.stamp).count());
+    const double f = span > 0 ? static_cast<double>((t - a.stamp).count()) / span : 1.0;
+    hal::Pose p;
+    p.x = a.pose.x + f * (b.pose.x - a.pose.x);
+    p.y = a.pose.y + f * (b.pose.y - a.pose.y);
+    p.z = a.pose.z + f * (b.pose.z - a.pose.z);
+    p.yaw = a.pose.yaw + f * std::remainder(b.pose.yaw - a.pose.yaw, 2.0 * M_PI);
+    return p;
+  }
+  return pose_history_.back().pose;
 }
 
 std::shared_ptr<Agent::Snapshot> Agent::snapshot(const std::vector<size_t>& cameras) {
@@ -222,8 +236,9 @@ std::shared_ptr<Agent::Snapshot> Agent::snapshot(const std::vector<size_t>& came
   // the grounding falls back to the map.
   if (std::llabs((snap->scan.stamp - stamp).count()) > hal::from_seconds(kMaxSnapshotScanSkewS).count())
     snap->scan = hal::LidarScan{stamp, {}, {}};
-  // Grounding uses one pose for camera and LiDAR: the sweep's own pose.
-  snap->pose = pose_at(snap->scan.stamp);
+  // The images' pose stays theirs; the sweep has its own (the body turns
+  // between them).
+  snap->scan_pose = snap->scan.points.empty() ? snap->pose : pose_at(snap->scan.stamp);
   return snap;
 }
 
@@ -360,8 +375,14 @@ void Agent::broadcast_periodic() {
   if (goal_) s.goal = goal_->position;
   s.steps = steps_;
   link_.publish(s);
+  // Map deltas go out with each exploration step (publish_map_delta from
+  // go_explore) and, between steps, at most every map_delta_period_s.
   if (t - last_delta_s_ < cfg_.map_delta_period_s) return;
-  last_delta_s_ = t;
+  publish_map_delta();
+}
+
+void Agent::publish_map_delta() {
+  last_delta_s_ = now_s();
   auto delta = mapper_->take_delta();
   if (delta.cell_count > 0) link_.publish(delta);
 }

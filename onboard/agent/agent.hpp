@@ -97,8 +97,10 @@ class Agent {
     LinkLossEstimator state_link;  // how lossy its state link is: the silence that means lost
   };
   void mark_lost(int id, Teammate& m);
+  void publish_map_delta();  // the cells changed since the last one, if any
   struct Snapshot {
-    hal::Pose pose;
+    hal::Pose pose;       // at the images' stamp (bearings of what they show)
+    hal::Pose scan_pose;  // at the sweep's stamp (where its points are)
     hal::LidarScan scan;
     std::vector<hal::Image> images;
     std::vector<hal::CameraInfo> cameras;
@@ -178,6 +180,7 @@ class Agent {
   bool conflicts(hal::Vec2 p) const;
   void go_explore(const Candidate& c);
   void explore_geometric();  // the greedy choice (baseline; model unavailable)
+  const Candidate* geometric_best() const;  // of offered_: the highest expected coverage, teammates' goals avoided
   // agent_assist.cpp
   void assist_tick();
   void on_assist_request(int from, const AssistRequestMsg& m);

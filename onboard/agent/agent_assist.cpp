@@ -298,7 +298,7 @@ void Agent::on_door_check(const Pending& p, const Json& reply) {
   // rays stop on all along its line.
   DoorwayView lidar;
   if (hal_.lidar) {
-    hal::Pose sensor = p.snap->pose;
+    hal::Pose sensor = p.snap->scan_pose;
     sensor.z += hal_.lidar->mount_height();
     lidar = view_doorway(p.snap->scan, sensor, job_->door, job_->normal);
   }

@@ -231,7 +231,7 @@ void Agent::ask_ahead() {
   choose_target(std::move(cands));
 }
 
-void Agent::explore_geometric() {
+const Candidate* Agent::geometric_best() const {
   // Geometric greedy: the candidate with the highest expected coverage.
   const Candidate* best = nullptr;
   double best_cov = -1;
@@ -244,7 +244,11 @@ void Agent::explore_geometric() {
         best = &c;
       }
     }
-  if (best) go_explore(*best);
+  return best;
+}
+
+void Agent::explore_geometric() {
+  if (const Candidate* best = geometric_best()) go_explore(*best);
   else wait_until_s_ = now_s() + 1.0;
 }
 
@@ -267,6 +271,11 @@ void Agent::choose_target(std::vector<Candidate> cands) {
   }
   if (minimap_sink_) minimap_sink_(req.minimap, steps_ + 1);
   submit(make_request(cfg_.self.id, req), Pending{PromptType::ExplorationSelection, "explore"});
+  // The model takes its time: meanwhile the body heads for the geometric
+  // choice instead of standing still (no goal is claimed and no step is
+  // counted; the reply's choice replaces it).
+  if (!goal_ && !job_)
+    if (const Candidate* g = geometric_best()) motion_.go_to(mapper_->grid(), pose_, g->position, 0.5);
 }
 
 void Agent::on_exploration(const Json& reply) {
@@ -325,6 +334,9 @@ void Agent::go_explore(const Candidate& c) {
   }
   goal_ = c;
   goal_started_s_ = now_s();
+  // An exploration step: the map it was chosen on goes to the team with the
+  // goal (event-driven, as the paper's C_{i,t}; the periodic delta fills in).
+  publish_map_delta();
   link_.publish(GoalMsg{true, c.position});
   set_mode(Mode::Explore);
   char buf[96];

@@ -41,6 +41,12 @@ std::optional<double> typical_top_z(const std::string& object) {
   return c->default_height;
 }
 
+bool mounted_class(const std::string& object) {
+  const auto cls = object_class_of(object);
+  const hal::ObjectClass* c = cls ? hal::find_object_class(*cls) : nullptr;
+  return c && c->mounted;
+}
+
 std::set<int> team_ids(const std::vector<RobotDescription>& team) {
   std::set<int> s;
   for (const auto& r : team) s.insert(r.id);
@@ -111,7 +117,8 @@ void Agent::on_grounding(const Pending& p, const Json& reply) {
   }
   const double mount = hal_.lidar ? hal_.lidar->mount_height() : 0.0;
   auto g = ground_box(r.value->box, p.snap->cameras[p.camera], p.snap->pose, p.snap->scan, mount, mapper_->grid(),
-                      cfg_.grounding, GroundingHints{typical_top_z(p.object), &img});
+                      cfg_.grounding,
+                      GroundingHints{typical_top_z(p.object), &img, mounted_class(p.object), p.snap->scan_pose});
   trace(cfg_.self.id, now_s(), "ground %s: box [%d %d %d %d] cam %d from (%.2f, %.2f) -> %s (%.2f, %.2f) range %.2f, %d points%s",
         p.object.c_str(), r.value->box.x_min, r.value->box.y_min, r.value->box.x_max, r.value->box.y_max, p.camera,
         p.snap->pose.x, p.snap->pose.y, g.ok ? "" : "FAILED", g.position.x, g.position.y, g.range, g.points,
@@ -206,14 +213,16 @@ void Agent::on_blocked_door(const Pending& p, const Json& reply) {
   // from all of them where the upper part of the box has too few.
   hal::LidarScan upper;
   upper.stamp = p.snap->scan.stamp;
-  const double lidar_z = p.snap->pose.z + mount;
+  const double lidar_z = p.snap->scan_pose.z + mount;
   for (const auto& q : p.snap->scan.points)
     if (lidar_z + q.z >= kAboveFurnitureZ) upper.points.push_back(q);
+  GroundingHints sweep;
+  sweep.scan_pose = p.snap->scan_pose;
   auto g = ground_box(r.value->box, p.snap->cameras[p.camera], p.snap->pose, upper, mount, mapper_->grid(),
-                      cfg_.grounding);
+                      cfg_.grounding, sweep);
   if (!g.ok || g.ray_fallback)
     g = ground_box(r.value->box, p.snap->cameras[p.camera], p.snap->pose, p.snap->scan, mount, mapper_->grid(),
-                   cfg_.grounding);
+                   cfg_.grounding, sweep);
   if (!g.ok || !cfg_.geofence.contains(g.position)) {
     emit(AgentEventKind::Fallback, "bad_grounding: door");
     return;

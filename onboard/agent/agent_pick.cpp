@@ -189,7 +189,9 @@ void Agent::on_pick_grounding(const Pending& p, const Json& reply) {
   if (!r.ok()) return finish_pick(false);
   const auto& cam = p.snap->cameras[p.camera];
   const double mount = hal_.lidar ? hal_.lidar->mount_height() : 0.0;
-  auto g = ground_box(r.value->box, cam, p.snap->pose, p.snap->scan, mount, mapper_->grid(), cfg_.grounding);
+  GroundingHints sweep;
+  sweep.scan_pose = p.snap->scan_pose;
+  auto g = ground_box(r.value->box, cam, p.snap->pose, p.snap->scan, mount, mapper_->grid(), cfg_.grounding, sweep);
   const hal::Vec2 c{p.snap->pose.x, p.snap->pose.y};
   if (!g.ok) return finish_pick(false);
   // The height from the box's centre row at the grounded range.

@@ -20,7 +20,9 @@ namespace dvlc::onboard {
 
 namespace {
 constexpr double kMinFloorElevation = 0.05;  // rad below the horizon for a floor range
-constexpr double kMinPriorDepression = 0.2;  // rad below the horizon for a range from a typical height
+// rad below (above, for a wall-mounted object) the horizon for a range from a
+// typical height: 10 cm of height error is then at most 0.66 m of range.
+constexpr double kMinPriorDepression = 0.15;
 // The box's bottom band (rows), where a cluster is taken for an occluder or a
 // support when another shows above it: this share of the box, at least this
 // many pixels.
@@ -29,7 +31,7 @@ constexpr double kRingSpreadRad = 0.045;  // cluster tolerance per metre of rang
 constexpr double kFullPointsRange = 5.0;  // m: min_points up to here, fewer (as 1/range^2) beyond
 constexpr int kLeastClusterPoints = 3;    // never a cluster of fewer
 constexpr int kImageEdgePx = 2;   // a box this close to a side is cut off by it
-constexpr int kSliverPx = 3;      // a box at most this wide and
+constexpr int kSliverPx = 4;      // a box at most this wide and (gen home_9: a plant's 4 x 31 px past a jamb)
 constexpr int kSliverAspect = 4;  // this many times as tall is a sliver past an occluder
 
 double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
@@ -184,11 +186,12 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   // The frustum: world points whose projection falls inside the box.
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   std::vector<double> cloud_u, cloud_v;  // image column and row of each frustum point
-  const double cy = std::cos(body.yaw), sy = std::sin(body.yaw);
-  const double lidar_z = body.z + lidar_mount_height;
+  const hal::Pose& sweep = hints.scan_pose ? *hints.scan_pose : body;
+  const double cy = std::cos(sweep.yaw), sy = std::sin(sweep.yaw);
+  const double lidar_z = sweep.z + lidar_mount_height;
   for (const auto& p : scan.points) {
-    const double wx = body.x + cy * p.x - sy * p.y;
-    const double wy = body.y + sy * p.x + cy * p.y;
+    const double wx = sweep.x + cy * p.x - sy * p.y;
+    const double wy = sweep.y + sy * p.x + cy * p.y;
     const double wz = lidar_z + p.z;
     if (wz < kFloorZ) continue;
     if (std::hypot(wx - body.x, wy - body.y) > cfg.max_range) continue;
@@ -324,8 +327,22 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   // rings (a cup on a counter under a drone: 2 points in its box, and the
   // ray went on to the wall 2 m behind it): its top edge's depression gives
   // the range at which that top stands. Only where the camera looks down on
-  // it steeply (10 cm of height error is then at most 0.5 m of range) and
-  // nearer than both bounds above.
+  // it steeply enough (kMinPriorDepression) and nearer than both bounds above.
+  // A wall-mounted object above the camera (a clock over a ground robot's
+  // rings; its map band holds a jamb or furniture below the line of sight:
+  // gen home_17's clock at 1.46 m, 4.4 m away) is placed the same way by its
+  // top edge's elevation, whatever the ray met.
+  if (top_z && hints.mounted && *top_z > camera_z) {
+    const double top = pixel_elevation(camera, box.y_min - 0.5);
+    if (top > kMinPriorDepression) {
+      const double prior_range = (*top_z - camera_z) / std::tan(top);
+      if (prior_range <= cfg.max_range) {
+        r.range = prior_range;
+        r.height_prior = true;
+        r.position = {body.x + r.range * std::cos(r.bearing), body.y + r.range * std::sin(r.bearing)};
+      }
+    }
+  }
   if (top_z && *top_z < camera_z) {
     const double top = pixel_elevation(camera, box.y_min - 0.5);
     if (top < -kMinPriorDepression) {

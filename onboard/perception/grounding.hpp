@@ -69,6 +69,14 @@ PartialView partial_view(const BoundingBox& box, int image_width, int image_heig
 struct GroundingHints {
   std::optional<double> top_z;
   const hal::Image* image = nullptr;
+  // The class hangs on a wall (clock, whiteboard, tv): above a ground robot's
+  // LiDAR rings and map band, so the map ray says little about its range.
+  bool mounted = false;
+  // Where the body was when the LiDAR sweep was taken, if not where it was
+  // for the image (`body`): a turning base moves 10 degrees and more between
+  // the two. Points are placed in the world from this pose and projected into
+  // the image from `body`.
+  std::optional<hal::Pose> scan_pose;
 };
 constexpr double kColourMatchShare = 0.8;
 GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera, const hal::Pose& body,

@@ -492,3 +492,36 @@ TEST(AgentLoop, ATeammateReportedLostByTheLinkReleasesItsDoorJobAtOnce) {
   EXPECT_LT(t_of(again[0]) - accepted_at, 0.8) << r.timeline();
   EXPECT_TRUE(r.all_done()) << r.timeline();
 }
+
+// While the model picks the first exploration target (0.5 s of scripted
+// latency), a drone does not hover at its start: it already heads for the
+// geometric choice (no goal claimed, no step counted), and the reply's pick
+// replaces it.
+TEST(AgentLoop, TheBodyMovesWhileTheExplorationChoiceIsPending) {
+  MissionRun r;
+  r.build();
+  if (HasFatalFailure()) return;
+  r.run();
+  auto position_at = [&](int robot, double t) {
+    hal::Vec2 p{};
+    for (const auto& [ts, q] : r.track.at(robot))
+      if (ts <= t) p = q;
+    return p;
+  };
+  for (int robot = 0; robot < 2; ++robot) {
+    const test::ScriptLogEntry* first = nullptr;
+    for (const auto& e : r.script.log)
+      if (e.robot == robot && e.type == PromptType::ExplorationSelection) {
+        first = &e;
+        break;
+      }
+    ASSERT_NE(first, nullptr) << "robot " << robot << " never asked where to explore";
+    ASSERT_GE(first->delivered_s, 0.0);
+    const double moved = dist(position_at(robot, first->asked_s), position_at(robot, first->delivered_s));
+    // From rest, the trajectory planner's first plan and the 2 m/s^2 ramp
+    // make a few cm in those 0.5 s (without the provisional move: 0).
+    EXPECT_GT(moved, 0.02) << "robot " << robot << " stood still from " << first->asked_s << " to " << first->delivered_s
+                          << " s";
+  }
+  check_explore(r);  // the picks delivered are still the goals taken
+}

@@ -147,6 +147,31 @@ TEST(Grounding, KnownBoxOnKnownWallWithinThirtyCentimetres) {
   }
 }
 
+// A turning base: the sweep was taken 0.6 rad before the image (0.4 s at 1.5 rad/s).
+// With each sensor's own pose the crate is found by its returns; with the
+// image's pose for both, they land beside its box (only a fallback is left).
+TEST(Grounding, TheSweepsOwnPosePlacesItsPointsWhenTheBodyTurnedSince) {
+  const hal::Pose at_image{1.0, 2.0, 0.0, 0.35};
+  const hal::Pose at_sweep{1.0, 2.0, 0.0, -0.25};
+  const Box3 crate{3.0, 3.4, 2.6, 3.0, 0.0, 0.8};
+  const auto cam = camera(0);
+  const auto scan = scan_scene(at_sweep, {crate});  // the crate alone in the hall
+  const auto box = image_box(cam, at_image, crate);
+  GroundingHints hints;
+  hints.scan_pose = at_sweep;
+  const auto r = ground_box(box, cam, at_image, scan, kLidarHeight, wall_map(), GroundingConfig{}, hints);
+  ASSERT_TRUE(r.ok);
+  EXPECT_FALSE(r.ray_fallback);
+  EXPECT_LT(dist(r.position, 3.2, 2.8), 0.3) << r.position.x << "," << r.position.y;
+  const auto one_pose = ground_box(box, cam, at_image, scan, kLidarHeight, wall_map(), GroundingConfig{});
+  EXPECT_GE(r.points, 5);
+  // One pose for both: the crate's returns are not in its box (only a
+  // fallback without them, or a wrong cluster, is left).
+  EXPECT_TRUE(!one_pose.ok || one_pose.ray_fallback)
+      << "with one pose for both: " << one_pose.position.x << "," << one_pose.position.y << " from "
+      << one_pose.points << " points";
+}
+
 TEST(Grounding, NearestClusterWinsOverTheWallBehind) {
   // A crate standing 2 m in front of the wall; its box also catches the wall
   // above it.
@@ -343,6 +368,7 @@ TEST(Grounding, PartialViewsAreNotGrounded) {
   EXPECT_EQ(partial_view({0, 0, 320, 240}, 320, 240), PartialView::None) << "a close-up fills the view";
   EXPECT_EQ(partial_view({100, 0, 140, 240}, 320, 240), PartialView::None) << "as tall as the view";
   EXPECT_EQ(partial_view({30, 155, 32, 179}, 320, 240), PartialView::Sliver);
+  EXPECT_EQ(partial_view({208, 115, 212, 146}, 320, 240), PartialView::Sliver) << "a plant's edge past a door jamb";
   EXPECT_EQ(partial_view({30, 170, 33, 174}, 320, 240), PartialView::None) << "small and far, not a sliver";
   EXPECT_EQ(partial_view({30, 150, 35, 179}, 320, 240), PartialView::None) << "narrow but wider than a sliver";
 }
@@ -429,6 +455,37 @@ TEST(Grounding, AnObjectOfKnownHeightBelowTheRingsIsPlacedByItsTopEdge) {
   const auto low = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{}, GroundingHints{0.0});
   EXPECT_FALSE(low.height_prior);
   EXPECT_NEAR(low.range, plain.range, 1e-9);
+}
+
+// A clock high on the far wall, above every LiDAR ring of a ground robot; the
+// map's band holds a cabinet in the line of sight below it. The map ray stops
+// at the cabinet; the clock's top edge and its typical height place it on the
+// wall.
+TEST(Grounding, AWallMountedObjectAboveTheRingsIsPlacedByItsTopEdge) {
+  const hal::Pose body{1.0, 2.8, 0.0, 0.0};
+  const auto cam = camera(0);
+  const Box3 clock{4.9, 5.0, 2.6, 3.0, 1.5, 1.9};
+  GridMap map = wall_map();
+  for (int y = 25; y <= 31; ++y)
+    for (int x = 25; x <= 26; ++x) map.set({x, y}, Cell::Occupied);  // the cabinet, 2.5 m out
+  const auto box = image_box(cam, body, clock);
+  const auto plain = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, map, GroundingConfig{}, GroundingHints{1.9});
+  ASSERT_TRUE(plain.ok);
+  EXPECT_LT(plain.range, 1.8) << "without the mounted hint: the cabinet the ray meets";
+  const auto r = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, map, GroundingConfig{},
+                            GroundingHints{1.9, nullptr, true});
+  ASSERT_TRUE(r.ok);
+  EXPECT_TRUE(r.height_prior);
+  EXPECT_LT(dist(r.position, 4.9, 2.8), 0.15) << r.position.x << "," << r.position.y;
+  // 10 cm off in the assumed height: still within 0.4 m here.
+  const auto off = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, map, GroundingConfig{},
+                              GroundingHints{1.8, nullptr, true});
+  EXPECT_LT(dist(off.position, 4.9, 2.8), 0.4);
+  // Nearly level with the camera: no prior (the elevation is too shallow).
+  const Box3 low_clock{4.9, 5.0, 2.6, 3.0, 0.5, 0.9};
+  const auto lr = ground_box(image_box(cam, body, low_clock), cam, body, hal::LidarScan{}, kLidarHeight, map,
+                             GroundingConfig{}, GroundingHints{0.9, nullptr, true});
+  EXPECT_FALSE(lr.height_prior);
 }
 
 TEST(Grounding, NeitherLidarNorMapGivesNotOk) {
