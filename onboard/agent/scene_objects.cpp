@@ -53,9 +53,11 @@ std::vector<std::string> mentioned_objects(const std::string& text) {
 // bathroom checked as a bedroom, its wardrobe counted twice).
 std::string own_view(const std::string& statement) {
   std::vector<std::string> all, doorless;
-  int telling = 0;
+  int telling = 0, telling_anywhere = 0, doorless_photos = 0;
   for (const auto& sentence : observed_sentences(statement)) {
     const bool door = mentions_door(sentence);
+    doorless_photos += !door;
+    for (const auto& cls : mentioned_objects(sentence)) telling_anywhere += !room_evidence(cls).empty();
     for (const auto& cls : mentioned_objects(sentence)) {
       if (std::find(all.begin(), all.end(), cls) == all.end()) all.push_back(cls);
       if (door || std::find(doorless.begin(), doorless.end(), cls) != doorless.end()) continue;
@@ -63,7 +65,11 @@ std::string own_view(const std::string& statement) {
       telling += !room_evidence(cls).empty();
     }
   }
-  const auto& keep = telling >= kOwnViewTellingObjects ? doorless : all;
+  // Views without a door that show nothing telling, while what tells a room
+  // is only seen through doors: a passage looking into rooms (a corridor
+  // checked as the garage for the cars beyond its door). Only those views.
+  const bool looking_out = telling == 0 && telling_anywhere > 0 && doorless_photos > 0;
+  const auto& keep = telling >= kOwnViewTellingObjects || looking_out ? doorless : all;
   std::string text = "Seen:";
   for (size_t i = 0; i < keep.size(); ++i) {
     const hal::ObjectClass* c = hal::find_object_class(keep[i]);

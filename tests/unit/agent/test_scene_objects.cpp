@@ -50,6 +50,14 @@ TEST(SceneObjects, OwnViewOfARoomCheck) {
   EXPECT_EQ(count(a, "toilet"), 1u);
   EXPECT_EQ(a.size(), 6u);
 
+  // A corridor beside an open garage door: the cars and the extinguisher are
+  // only in views through doors, the view along the corridor shows nothing.
+  const auto corridor = mentioned_objects(own_view(
+      "Still to do: clock, garage. Photo 0: nothing notable. Photo 1: open door, extinguisher. "
+      "Photo 2: open door, car. Photo 3: open door."));
+  EXPECT_EQ(count(corridor, "car"), 0u) << "seen through the door";
+  EXPECT_TRUE(corridor.empty());
+
   // One telling object without a door is not enough to drop the rest.
   const auto c = mentioned_objects(own_view("Photo 0: plant, sink. Photo 1: open door, toilet."));
   EXPECT_EQ(count(c, "toilet"), 1u);
