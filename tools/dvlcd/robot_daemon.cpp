@@ -443,10 +443,15 @@ json RobotDaemon::status_json(bool final) const {
          {"policy", cfg_.policy == onboard::Policy::Dvlc ? "dvlc" : "greedy"},
          {"live_teammates", dds_->live_teammates()},
          {"final", final}};
-  json topics = json::object();
-  for (size_t i = 0; i < onboard::kTeamTopicCount; ++i)
-    topics[onboard::topic_name(static_cast<onboard::TeamTopic>(i))] = dds_->dds_stats().by_topic[i].bytes_sent;
-  j["bytes_sent_by_topic"] = topics;
+  json sent = json::object(), received = json::object();
+  for (size_t i = 0; i < onboard::kTeamTopicCount; ++i) {
+    const auto& c = dds_->dds_stats().by_topic[i];
+    const char* name = onboard::topic_name(static_cast<onboard::TeamTopic>(i));
+    sent[name] = c.bytes_sent;
+    received[name] = c.bytes_received;
+  }
+  j["bytes_sent_by_topic"] = sent;
+  j["bytes_received_by_topic"] = received;
   j.update(vlm_status_json(reasoner_->stats()));  // vlm_calls ... vlm_retries, reasoning_s (mission_setup.hpp)
   if (auth_) {
     const auto& a = auth_->auth_stats();

@@ -131,6 +131,13 @@ void expect_report_ok(const json& r, size_t robots) {
     EXPECT_GT(b.get<uint64_t>(), 0u) << "robot " << id;
     EXPECT_LT(b.get<double>() / sim_s, kMaxTeamBytesPerS) << "robot " << id;
   }
+  // Per robot and topic, both ways: every robot heard its teammates' states.
+  ASSERT_TRUE(r.contains("robot_status"));
+  for (const auto& [id, st] : r["robot_status"].items()) {
+    ASSERT_TRUE(st.contains("bytes_received_by_topic")) << "robot " << id;
+    EXPECT_GT(st["bytes_received_by_topic"].value("dvlc_state", uint64_t{0}), 0u) << "robot " << id;
+    EXPECT_GT(st["bytes_sent_by_topic"].value("dvlc_state", uint64_t{0}), 0u) << "robot " << id;
+  }
   print_bandwidth(r);
 }
 
