@@ -54,6 +54,10 @@ bench: build
 #  - RunThreads.*: three whole home missions (1, 2 and 3 threads), over its
 #    timeout under ASan (the same mission code runs in the fault and
 #    capability missions, which stay in);
+#  - backends_checked_by_home_http: the backends issue's "Checked by"
+#    commands, a whole home mission whose reply times are the measured HTTP
+#    latencies (slow and load-dependent under ASan); the same client and
+#    mission code runs in the backends_e2e_* missions, which stay in;
 #  - the libFuzzer runs (clang's ASan: `make fuzz`), bench and e2e.
 # CI (.ci/run) runs it after `make test`. Measured on the 2-core dev machine
 # from a cold cache: build 25 min, this selection 14.5 min (-j2; the longest:
@@ -67,7 +71,7 @@ test-asan: deps
 	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DDVLC_ASAN=ON
 	cmake --build build-asan -j$(JOBS)
 	cd build-asan && $(ASAN_ENV) \
-	  ctest -L 'unit|integration|fuzz' -LE 'bench|e2e|multiprocess' -E '^MapperReference\.|^RunThreads\.|_libfuzzer$$' \
+	  ctest -L 'unit|integration|fuzz' -LE 'bench|e2e|multiprocess' -E '^MapperReference\.|^RunThreads\.|_libfuzzer$$|^backends_checked_by_home_http$$' \
 	  --output-on-failure -j$(JOBS) $(ASAN_CTEST_ARGS)
 
 # Every libFuzzer target (tests/fuzz/run_libfuzzer.sh --list) for FUZZ_SECONDS
