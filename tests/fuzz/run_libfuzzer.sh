@@ -17,6 +17,9 @@ seconds=${4:-20}
 target=${5:-reply_parser}
 libs=()
 defs=()
+incs=()
+# image_codec.cpp encodes JPEG with OpenCV (the two targets that take it).
+opencv_libs=(-lopencv_imgcodecs -lopencv_imgproc -lopencv_core)
 case "$target" in
   reply_parser)
     corpus=reply
@@ -26,7 +29,8 @@ case "$target" in
       onboard/reasoning/contracts.cpp onboard/reasoning/prompt_type.cpp onboard/reasoning/bbox_format.cpp
       onboard/reasoning/chat_protocol.cpp onboard/reasoning/image_codec.cpp onboard/reasoning/json_schemas.cpp
       hal/object_vocabulary.cpp)
-    libs=(-lpng -lz) ;;
+    libs=(-lpng -lz "${opencv_libs[@]}")
+    incs=(-I /usr/include/opencv4) ;;
   team_codec)
     corpus=team_codec
     sources=(tests/fuzz/team_codec_fuzz.cpp onboard/team/team_codec.cpp)
@@ -58,14 +62,16 @@ case "$target" in
              onboard/daemon/team_config.cpp drivers/canopen/can_config.cpp onboard/reasoning/prompt_library.cpp
              onboard/reasoning/prompt_type.cpp onboard/reasoning/contracts.cpp onboard/reasoning/bbox_format.cpp
              onboard/reasoning/task_language.cpp onboard/reasoning/image_codec.cpp onboard/team/auth_envelope.cpp
-             hal/object_vocabulary.cpp)
-    libs=(-lyaml-cpp -lfmt -lcrypto -lpng -lz)
+             onboard/daemon/robot_config_flight.cpp onboard/reasoning/chat_protocol.cpp
+             onboard/reasoning/json_schemas.cpp onboard/reasoning/request_reader.cpp hal/object_vocabulary.cpp)
+    libs=(-lyaml-cpp -lfmt -lcrypto -lpng -lz "${opencv_libs[@]}")
+    incs=(-I /usr/include/opencv4)
     defs=(-DDVLC_SOURCE_DIR="\"$src\"") ;;
   *) echo "run_libfuzzer.sh: unknown target '$target' (targets: $targets)" >&2; exit 2 ;;
 esac
 mkdir -p "$work/obj" "$work/corpus"
 flags=(-std=c++20 -O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -I "$src"
-       -I /usr/include/eigen3 "${defs[@]}")
+       -I /usr/include/eigen3 "${incs[@]}" "${defs[@]}")
 launcher=()
 command -v ccache >/dev/null && launcher=(ccache)
 objs=()
