@@ -32,19 +32,24 @@ constexpr double kRefineRangeRatio = 0.6, kRefineMinShiftM = 0.3;
 
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-// How high the top of what the model named usually is ("mug": a cup, on a
-// counter), for grounding it where the LiDAR does not reach it.
-std::optional<double> typical_top_z(const std::string& object) {
+// The vocabulary's class of what the model named ("mug": a cup), or null.
+const hal::ObjectClass* named_class(const std::string& object) {
   const auto cls = object_class_of(object);
-  const hal::ObjectClass* c = cls ? hal::find_object_class(*cls) : nullptr;
-  if (!c) return std::nullopt;
-  return c->default_height;
+  return cls ? hal::find_object_class(*cls) : nullptr;
 }
 
-bool mounted_class(const std::string& object) {
-  const auto cls = object_class_of(object);
-  const hal::ObjectClass* c = cls ? hal::find_object_class(*cls) : nullptr;
-  return c && c->mounted;
+// Grounding hints from the named class: how high its top usually is (a cup
+// on a counter) and whether it hangs on a wall, for placing it where the
+// LiDAR does not reach it.
+GroundingHints class_hints(const std::string& object, const hal::Image* image, const hal::Pose& scan_pose) {
+  GroundingHints h;
+  if (const hal::ObjectClass* c = named_class(object)) {
+    h.top_z = c->default_height;
+    h.mounted = c->mounted;
+  }
+  h.image = image;
+  h.scan_pose = scan_pose;
+  return h;
 }
 
 std::set<int> team_ids(const std::vector<RobotDescription>& team) {
@@ -117,8 +122,7 @@ void Agent::on_grounding(const Pending& p, const Json& reply) {
   }
   const double mount = hal_.lidar ? hal_.lidar->mount_height() : 0.0;
   auto g = ground_box(r.value->box, p.snap->cameras[p.camera], p.snap->pose, p.snap->scan, mount, mapper_->grid(),
-                      cfg_.grounding,
-                      GroundingHints{typical_top_z(p.object), &img, mounted_class(p.object), p.snap->scan_pose});
+                      cfg_.grounding, class_hints(p.object, &img, p.snap->scan_pose));
   trace(cfg_.self.id, now_s(), "ground %s: box [%d %d %d %d] cam %d from (%.2f, %.2f) -> %s (%.2f, %.2f) range %.2f, %d points%s",
         p.object.c_str(), r.value->box.x_min, r.value->box.y_min, r.value->box.x_max, r.value->box.y_max, p.camera,
         p.snap->pose.x, p.snap->pose.y, g.ok ? "" : "FAILED", g.position.x, g.position.y, g.range, g.points,
