@@ -292,6 +292,7 @@ class Agent {
   double last_termination_s_ = -1e9, last_candidates_sent_s_ = -1e9, wait_until_s_ = -1;
   size_t found_at_last_termination_ = 0;
   bool no_candidates_ = false;
+  double few_cues_since_s_ = -1;  // since when fewer cues than robots were left (-1: enough)
   int steps_ = 0;
   uint32_t next_request_id_ = 1;
   int camera_cursor_ = 0;

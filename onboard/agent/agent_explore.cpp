@@ -8,9 +8,12 @@
 
 #include "onboard/agent/agent.hpp"
 #include "onboard/agent/assist_job.hpp"
+#include "onboard/exploration/unseen_rooms.hpp"
 #include "onboard/mapping/minimap_legend.hpp"
 #include "onboard/perception/grounding.hpp"
 #include "onboard/mapping/minimap_renderer.hpp"
+#include "onboard/agent/agent_events.hpp"
+#include "onboard/reasoning/builtin_reasoner.hpp"
 #include "onboard/reasoning/reply_validator.hpp"
 
 namespace dvlc::onboard {
@@ -23,6 +26,8 @@ constexpr double kCoverageRadius = 4.0;
 constexpr double kRoomCheckMarginM = 0.8;  // a room is checked from this far inside it
 constexpr double kOpenedDoorCueDepthM = 2.0;  // the cue beyond an opened door
 constexpr double kOpenedDoorCueMinDepthM = 0.5;  // at least this far through it
+constexpr double kUnseenRoomMarginM = 1.2;  // an unseen room's viewpoint lies this far inside it
+constexpr double kUnseenRoomWaitS = 15.0;    // offered after this long with fewer cues than robots
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 }  // namespace
 
@@ -66,11 +71,18 @@ std::vector<Candidate> Agent::current_candidates() {
     const int region = rooms_.label_at(map, map.to_cell(c.position.x, c.position.y));
     bool seen = false;
     // A description from the doorway (the region reaches past it) does not
-    // count: it sees the room's near corner only.
-    for (const auto& sc : scenes_)
+    // count: it sees the room's near corner only. Nor one from this side of
+    // the door: with the door open the region can take in the space in
+    // front of it (gen home_16: the garage never entered, a scene 0.6 m
+    // before its door counted as made inside it).
+    const double beyond = std::min(kRoomCheckMarginM, depth) - 0.25;
+    for (const auto& sc : scenes_) {
+      const double through = -((sc.position.x - d.position.x) * nrm.x + (sc.position.y - d.position.y) * nrm.y);
+      if (through < beyond) continue;
       seen = seen || (region >= 0 ? rooms_.well_inside(map, map.to_cell(sc.position.x, sc.position.y), region,
                                                        kRoomCheckMarginM)
                                   : dist(sc.position, c.position) < kCoverageRadius);
+    }
     unseen.push_back(!seen);
     all.push_back(c);
   }
@@ -99,6 +111,31 @@ std::vector<Candidate> Agent::current_candidates() {
       if (near) continue;
       f.source_robot = cfg_.self.id;
       kept.push_back(f);
+    }
+  }
+  // Rooms mapped from outside (the LiDAR reaches in through a doorway) that
+  // nobody has looked at from inside: with too few other cues, a viewpoint
+  // in each. Gen home_4: a dining room mapped from its doorway, the garage
+  // door in its far wall too far to be seen for what it was, and the team
+  // idle for 1000 s with nothing left to explore. Only after a while: what
+  // was just seen is still being made sense of (a robot in a garage not yet
+  // labelled was drawn out of it to look at the next room).
+  if (kept.size() >= cfg_.team.size()) few_cues_since_s_ = -1;
+  else if (few_cues_since_s_ < 0) few_cues_since_s_ = t;
+  if (few_cues_since_s_ >= 0 && t - few_cues_since_s_ >= kUnseenRoomWaitS) {
+    std::vector<hal::Vec2> looked_from;
+    for (const auto& sc : scenes_) looked_from.push_back(sc.position);
+    for (const auto& u : unseen_rooms(map, rooms_, looked_from, kRoomCheckMarginM, kUnseenRoomMarginM)) {
+      Candidate c;
+      c.raw = c.position = u.viewpoint;
+      c.semantic = true;
+      c.label = "unseen room";
+      c.room_id = u.room_id;
+      c.source_robot = cfg_.self.id;
+      if (!usable(c, true)) continue;
+      bool near = false;
+      for (const auto& k : kept) near = near || dist(k.position, c.position) < cfg_.candidates.tau_m;
+      if (!near) kept.push_back(c);
     }
   }
   std::sort(kept.begin(), kept.end(), [](const Candidate& a, const Candidate& b) {
@@ -270,6 +307,15 @@ void Agent::choose_target(std::vector<Candidate> cands) {
     req.minimap = render_minimap();
   }
   if (minimap_sink_) minimap_sink_(req.minimap, steps_ + 1);
+  if (trace_enabled(cfg_.self.id))  // the built-in rules' view of this choice (developer trace)
+    for (const auto& sc : score_candidates(req)) {
+      const auto it = std::find_if(offered_.begin(), offered_.end(), [&](const Candidate& o) { return o.id == sc.id; });
+      if (it == offered_.end()) continue;
+      const Candidate& c = *it;
+      trace(cfg_.self.id, now_s(), "  cand %d (%.1f, %.1f)%s%s geo %.0f unk %.2f crowd %.0f sem %.0f cost %.0f", sc.id,
+            c.position.x, c.position.y, sc.teammate ? " teammate's" : "", c.semantic ? " semantic" : "", sc.geodesic,
+            sc.unknown_fraction, sc.crowding, sc.semantic, sc.cost);
+    }
   submit(make_request(cfg_.self.id, req), Pending{PromptType::ExplorationSelection, "explore"});
   // The model takes its time: meanwhile the body heads for the geometric
   // choice instead of standing still (no goal is claimed and no step is

@@ -1,6 +1,7 @@
 // Built-in answers about the mission as a whole: the task-state summary and
 // the termination judgement, from the instruction and the team's history.
 #include <algorithm>
+#include <cstdlib>
 #include <set>
 
 #include "onboard/perception/image_analysis.hpp"
@@ -17,6 +18,9 @@ constexpr int kSummaryMinPixels = 250;
 namespace {
 
 constexpr size_t kSummaryWords = 60;
+constexpr int kDoorColourTolerance = 10;
+constexpr int kUnderLintelTenths = 6;  // of the object's columns
+constexpr int kFootMarginPx = 3;
 constexpr size_t kReasonWords = 9;
 
 size_t words(const std::string& s) {
@@ -49,6 +53,39 @@ bool relevant(const StatementFacts& f) {
   return f.kind != StatementKind::None || !f.mentions.empty();
 }
 
+bool open_door_pixel(const hal::Image& img, int u, int v) {
+  const uint8_t* p = img.at(u, v);
+  auto near = [](int a, int b) { return std::abs(a - b) <= kDoorColourTolerance; };
+  return near(p[0], hal::kOpenDoorColour.r) && near(p[1], hal::kOpenDoorColour.g) && near(p[2], hal::kOpenDoorColour.b);
+}
+
+// What a person reads off the picture as seen through an open doorway, in
+// the next room: under the door's lintel (the door's colour above it in most
+// of its columns), not in front of a jamb or the leaf (none of it below the
+// object there), and standing farther off than the doorway (its foot higher
+// in the picture than the frame's, which stands on the floor; a frame whose
+// foot is below the picture is nearer than any foot that shows). A washer
+// in the laundry room and a fridge seen through its door were one kitchen
+// (gen home_19).
+bool beyond_open_door(const hal::Image& img, const BoundingBox& b, const std::vector<ColourBlob>& doors) {
+  const int cols = b.x_max - b.x_min;
+  if (cols <= 0) return false;
+  int under = 0;
+  for (int u = b.x_min; u < b.x_max; ++u) {
+    bool above = false, below = false;
+    for (int v = 0; v < b.y_min && !above; ++v) above = open_door_pixel(img, u, v);
+    for (int v = b.y_max; v < img.height && !below; ++v) below = open_door_pixel(img, u, v);
+    under += above && !below;
+  }
+  if (under * 10 < cols * kUnderLintelTenths) return false;
+  for (const auto& d : doors) {
+    if (d.box.x_min > b.x_min || d.box.x_max < b.x_max) continue;  // the doorway holds the object's columns
+    const bool foot_shows = d.box.y_max < img.height;
+    if (b.y_max + kFootMarginPx <= (foot_shows ? d.box.y_max : img.height)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 TaskSummaryReply builtin_task_summary(const TaskSummaryRequest& r) {
@@ -76,9 +113,14 @@ TaskSummaryReply builtin_task_summary(const TaskSummaryRequest& r) {
   for (size_t i = 0; i < r.images.size() && i < 4; ++i) {
     if (r.images[i].empty()) continue;
     std::vector<std::string> labels;
-    for (const auto& b : find_colour_blobs(r.images[i], kSummaryMinPixels)) {
+    const auto blobs = find_colour_blobs(r.images[i], kSummaryMinPixels);
+    std::vector<ColourBlob> open_doors;
+    for (const auto& b : find_colour_blobs(r.images[i]))
+      if (b.name == "open door") open_doors.push_back(b);
+    for (const auto& b : blobs) {
       const std::string l = b.cls ? class_label(b.cls->name) : b.name;
       if (l == "door handle" || std::find(labels.begin(), labels.end(), l) != labels.end()) continue;
+      if (b.cls && !open_doors.empty() && beyond_open_door(r.images[i], b.box, open_doors)) continue;
       labels.push_back(l);
     }
     std::string p = "Photo " + std::to_string(i) + ":";

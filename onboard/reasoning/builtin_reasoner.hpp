@@ -60,7 +60,9 @@ struct CandidateScore {
 // generated homes 1-20 the trials both settings finished took 96 s on
 // average against 118 s, hospital and ruins within a few per cent; it was
 // taken back over a CAN-mission failure later traced to another change, and
-// is worth trying again on several seeds per building.
+// is worth trying again on several seeds per building. Tried again (session
+// of 2026-12-14, generated homes 1-20): 75 % success and 140.9 s mean
+// against 80 % and 94.8 s; kept at 120 px.
 constexpr double kUnknownWeight = 120.0;
 constexpr int kUnknownRingPx = minimap::kCandidateHalfSize + 18;
 std::vector<CandidateScore> score_candidates(const ExplorationRequest& r);

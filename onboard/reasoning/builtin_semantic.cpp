@@ -109,7 +109,12 @@ PlaceSelectionReply builtin_place_selection(const PlaceSelectionRequest& r) {
       if (m.kind == TargetKind::Room) types.insert(m.room_type);
       if (m.kind == TargetKind::Object) classes.push_back(m.object_class);
     }
-    if (const auto t = classify_objects(classes); t != "Unknown") types.insert(t);
+    // What the objects suggest counts only where the room's type is not
+    // stated: a room classified as a dining room is not taken for the
+    // garage for the car seen through its door (gen home_16: the drones
+    // sent back out of the garage, to the room before it, again and again).
+    if (types.empty())
+      if (const auto t = classify_objects(classes); t != "Unknown") types.insert(t);
     for (const auto& t : spec.targets) {
       const bool room_match = any_room_type_satisfies(t.room_type, types);
       if (room_match && (t.kind == TargetKind::Room || t.kind == TargetKind::Object)) return {1, id};

@@ -120,3 +120,51 @@ TEST(BuiltinSummary, MentionsWhatThePhotosShow) {
   EXPECT_NE(s.statement.find("Photo 1: clock"), std::string::npos) << s.statement;
   EXPECT_LE(test::word_count(s.statement), 60u);
 }
+
+// An open doorway: two jambs standing on the floor at row `foot` and a
+// lintel across them, in the open door's colour.
+void open_doorway(Image& img, int u0, int u1, int top, int foot) {
+  test::fill(img, u0, top, u1, top + 8, dvlc::hal::kOpenDoorColour);
+  test::fill(img, u0, top, u0 + 6, foot, dvlc::hal::kOpenDoorColour);
+  test::fill(img, u1 - 6, top, u1, foot, dvlc::hal::kOpenDoorColour);
+}
+
+TEST(BuiltinSummary, WhatIsSeenThroughAnOpenDoorwayIsNotWhatTheRoomHolds) {
+  auto imgs = four_grey();
+  open_doorway(imgs[0], 100, 180, 40, 200);
+  // Under the lintel, its foot higher than the doorway's: in the next room.
+  test::fill(imgs[0], 115, 90, 165, 170, test::class_colour("refrigerator"));
+  // Beside the doorway, on this side: in the room.
+  test::fill(imgs[0], 200, 120, 260, 210, test::class_colour("washing_machine"));
+  TaskSummaryRequest r{0, "Check the kitchen", {}, imgs};
+  std::string s = builtin_task_summary(r).statement;
+  EXPECT_NE(s.find("washer"), std::string::npos) << s;
+  EXPECT_NE(s.find("open door"), std::string::npos) << s;
+  EXPECT_EQ(s.find("fridge"), std::string::npos) << s;
+
+  // The same fridge standing in front of the doorway (its foot below the
+  // doorway's) is in the room.
+  imgs = four_grey();
+  open_doorway(imgs[0], 100, 180, 40, 200);
+  test::fill(imgs[0], 115, 120, 165, 215, test::class_colour("refrigerator"));
+  r.images = imgs;
+  s = builtin_task_summary(r).statement;
+  EXPECT_NE(s.find("fridge"), std::string::npos) << s;
+
+  // In front of a jamb (the frame shows below it too): in the room.
+  imgs = four_grey();
+  open_doorway(imgs[0], 100, 180, 40, 200);
+  test::fill(imgs[0], 90, 90, 140, 170, test::class_colour("refrigerator"));
+  r.images = imgs;
+  s = builtin_task_summary(r).statement;
+  EXPECT_NE(s.find("fridge"), std::string::npos) << s;
+
+  // A doorway so near that its foot is below the picture: any foot that
+  // shows is farther off.
+  imgs = four_grey();
+  open_doorway(imgs[0], 60, 260, 10, kH);
+  test::fill(imgs[0], 115, 90, 165, 170, test::class_colour("refrigerator"));
+  r.images = imgs;
+  s = builtin_task_summary(r).statement;
+  EXPECT_EQ(s.find("fridge"), std::string::npos) << s;
+}
