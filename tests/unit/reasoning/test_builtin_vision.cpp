@@ -130,41 +130,30 @@ void open_doorway(Image& img, int u0, int u1, int top, int foot) {
 }
 
 TEST(BuiltinSummary, WhatIsSeenThroughAnOpenDoorwayIsNotWhatTheRoomHolds) {
-  auto imgs = four_grey();
-  open_doorway(imgs[0], 100, 180, 40, 200);
+  // Photo 0: a doorway (columns u0..u1, lintel at `top`, foot at row `foot`)
+  // and a fridge in the box given; the statement of the summary.
+  auto summary = [](int u0, int u1, int top, int foot, int fu0, int fv0, int fu1, int fv1, bool washer) {
+    auto imgs = four_grey();
+    open_doorway(imgs[0], u0, u1, top, foot);
+    test::fill(imgs[0], fu0, fv0, fu1, fv1, test::class_colour("refrigerator"));
+    if (washer) test::fill(imgs[0], 200, 120, 260, 210, test::class_colour("washing_machine"));
+    return builtin_task_summary(TaskSummaryRequest{0, "Check the kitchen", {}, imgs}).statement;
+  };
   // Under the lintel, its foot higher than the doorway's: in the next room.
-  test::fill(imgs[0], 115, 90, 165, 170, test::class_colour("refrigerator"));
-  // Beside the doorway, on this side: in the room.
-  test::fill(imgs[0], 200, 120, 260, 210, test::class_colour("washing_machine"));
-  TaskSummaryRequest r{0, "Check the kitchen", {}, imgs};
-  std::string s = builtin_task_summary(r).statement;
+  // The washer beside the doorway, on this side: in the room.
+  std::string s = summary(100, 180, 40, 200, 115, 90, 165, 170, true);
   EXPECT_NE(s.find("washer"), std::string::npos) << s;
   EXPECT_NE(s.find("open door"), std::string::npos) << s;
   EXPECT_EQ(s.find("fridge"), std::string::npos) << s;
-
   // The same fridge standing in front of the doorway (its foot below the
   // doorway's) is in the room.
-  imgs = four_grey();
-  open_doorway(imgs[0], 100, 180, 40, 200);
-  test::fill(imgs[0], 115, 120, 165, 215, test::class_colour("refrigerator"));
-  r.images = imgs;
-  s = builtin_task_summary(r).statement;
+  s = summary(100, 180, 40, 200, 115, 120, 165, 215, false);
   EXPECT_NE(s.find("fridge"), std::string::npos) << s;
-
   // In front of a jamb (the frame shows below it too): in the room.
-  imgs = four_grey();
-  open_doorway(imgs[0], 100, 180, 40, 200);
-  test::fill(imgs[0], 90, 90, 140, 170, test::class_colour("refrigerator"));
-  r.images = imgs;
-  s = builtin_task_summary(r).statement;
+  s = summary(100, 180, 40, 200, 90, 90, 140, 170, false);
   EXPECT_NE(s.find("fridge"), std::string::npos) << s;
-
   // A doorway so near that its foot is below the picture: any foot that
   // shows is farther off.
-  imgs = four_grey();
-  open_doorway(imgs[0], 60, 260, 10, kH);
-  test::fill(imgs[0], 115, 90, 165, 170, test::class_colour("refrigerator"));
-  r.images = imgs;
-  s = builtin_task_summary(r).statement;
+  s = summary(60, 260, 10, kH, 115, 90, 165, 170, false);
   EXPECT_EQ(s.find("fridge"), std::string::npos) << s;
 }
