@@ -32,6 +32,11 @@ std::optional<hal::LidarScan> SimLidar::poll() {
   return lidar_.scan(body_.pose(), world_.now());
 }
 
+void SimLidar::prepare(int chunk) {
+  if (started_ && world_.now() < next_) return;  // as due(), without taking the sample
+  lidar_.prepare(body_.pose(), chunk);
+}
+
 SimCamera::SimCamera(const World& world, const Body& body, hal::CameraInfo info, double rate_hz)
     : world_(world), body_(body), info_(std::move(info)), camera_(world), period_(period_of(rate_hz)) {}
 

@@ -13,6 +13,10 @@ class SimLidar final : public hal::Lidar {
   SimLidar(const World& world, const Body& body, LidarParams params, uint64_t seed, double rate_hz = 10.0);
 
   std::optional<hal::LidarScan> poll() override;
+  // When a sweep is due now: the geometry of one of its LidarSim::kChunks
+  // chunks, cast ahead (distinct chunks may be prepared at once, on several
+  // threads; the sweep poll() then returns is the same either way).
+  void prepare(int chunk);
   double max_range() const override { return lidar_.params().max_range; }
   double mount_height() const override { return lidar_.params().mount_height; }
   const LidarStats& stats() const { return lidar_.stats(); }

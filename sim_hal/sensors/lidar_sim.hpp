@@ -3,6 +3,14 @@
 // and every ring is resolved against that hit list. Points are in the sensor
 // frame (x forward, y left, z up; the body frame at the mount height), with
 // Gaussian range noise and random dropouts from a seeded stream.
+//
+// A sweep is two passes: the geometry (the noise-free range of every column
+// and ring, a pure function of the pose and the world's obstacles), in
+// kChunks column ranges that may be prepared ahead and on several threads
+// (prepare()), then the noise, drawn in column and ring order from the one
+// stream (scan_into()). Geometry prepared for the same pose and the same
+// obstacle map version is used as it is, so a sweep is the same whether or
+// not, and on whichever threads, it was prepared.
 #include <cstdint>
 #include <vector>
 
@@ -39,21 +47,41 @@ class LidarSim {
  public:
   LidarSim(const World& world, LidarParams params, uint64_t seed);
 
+  static constexpr int kChunks = 4;
+
   // One sweep from the body pose (sensor at pose.z + mount_height).
   hal::LidarScan scan(const hal::Pose& body, hal::Time stamp);
   void scan_into(const hal::Pose& body, hal::Time stamp, hal::LidarScan& out);
+  // The geometry of chunk `chunk` (0 .. kChunks - 1) of a sweep from `body`;
+  // calls for distinct chunks may run at once (nothing else may).
+  void prepare(const hal::Pose& body, int chunk);
 
   const LidarParams& params() const { return params_; }
   const LidarStats& stats() const { return stats_; }
 
  private:
+  // What a chunk's ranges were cast for: the pose bit for bit, and the map.
+  struct GeometryKey {
+    uint64_t x = 0, y = 0, z = 0, yaw = 0;
+    uint64_t version = 0;
+    bool valid = false;
+    bool operator==(const GeometryKey&) const = default;
+  };
+  struct Chunk {
+    explicit Chunk(const ObstacleMap& map) : caster(map) {}
+    RayCaster caster;
+    std::vector<RayHit> hits;
+    GeometryKey key;
+  };
+  GeometryKey key_of(const hal::Pose& body) const;
+
   const World& world_;
   LidarParams params_;
   SensorRng rng_;
-  RayCaster caster_;
   std::vector<double> tan_, sec_;       // per ring
   std::vector<double> cos_az_, sin_az_; // per column, sensor frame
-  std::vector<RayHit> hits_;
+  std::vector<Chunk> chunks_;
+  std::vector<double> range_h_;  // noise-free horizontal range, column-major (column * rings + ring)
   LidarStats stats_;
 };
 

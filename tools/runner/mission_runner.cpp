@@ -208,6 +208,13 @@ Report run_mission(const RunOptions& opt) {
       for (auto* c : cans) c->step();
       world.step();
     }
+    // The LiDAR sweeps due now, cast ahead in chunks on all threads (the
+    // agents' ticks below, one job per robot, balance worse).
+    pool.run(team.size() * sim::LidarSim::kChunks, [&](size_t j) {
+      auto& m = team[j / sim::LidarSim::kChunks];
+      if (!(faults && faults->down(m.robot->config().id)))
+        m.robot->lidar().prepare(static_cast<int>(j % sim::LidarSim::kChunks));
+    });
     pool.run(team.size(), [&](size_t k) {
       if (!(faults && faults->down(team[k].robot->config().id))) team[k].agent->tick();
     });

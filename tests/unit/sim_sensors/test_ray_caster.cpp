@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <thread>
 
 #include "sim_hal/sensors/lidar_sim.hpp"
 #include "sim_hal/sensors/ray_caster.hpp"
@@ -141,4 +142,56 @@ TEST(LidarSim, DeterministicForASeedAndNoisy) {
   const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
   EXPECT_NEAR(mean, 0.0, 0.01);
   EXPECT_NEAR(sd, 0.01, 0.006);
+}
+
+namespace {
+void expect_same_scan(const hal::LidarScan& a, const hal::LidarScan& b) {
+  ASSERT_EQ(a.points.size(), b.points.size());
+  ASSERT_EQ(a.ring, b.ring);
+  for (size_t i = 0; i < a.points.size(); ++i) {
+    ASSERT_EQ(a.points[i].x, b.points[i].x) << i;
+    ASSERT_EQ(a.points[i].y, b.points[i].y) << i;
+    ASSERT_EQ(a.points[i].z, b.points[i].z) << i;
+  }
+}
+}  // namespace
+
+// Sweeps whose geometry was prepared ahead (in chunks, some on other
+// threads, some from another pose first) equal sweeps cast on the spot, with
+// the noise drawn in the same order; a door moving between two sweeps from
+// the same pose is seen (the map's version is part of what was cast).
+TEST(LidarSim, PreparedChunksGiveTheSameSweep) {
+  World w(test::two_rooms(DoorState::Closed));
+  LidarParams p;
+  p.range_sigma = 0.01;
+  p.dropout_rate = 0.05;
+  LidarSim fresh(w, p, 9), ahead(w, p, 9);
+  const hal::Pose poses[] = {{2, 3, 1.0, 0.3}, {2, 3, 1.0, 0.3}, {2.5, 3.1, 1.0, -0.2}, {2.5, 3.1, 1.0, -0.2}};
+  for (int k = 0; k < 4; ++k) {
+    const hal::Pose& pose = poses[k];
+    if (k == 2) ahead.prepare({7, 2, 1.0, 1.0}, 1);  // from elsewhere: recast at the sweep
+    std::thread t([&] {
+      for (int c = 0; c < LidarSim::kChunks; c += 2) ahead.prepare(pose, c);
+    });
+    if (k != 3)
+      for (int c = 1; c < LidarSim::kChunks; c += 2) ahead.prepare(pose, c);
+    t.join();
+    expect_same_scan(fresh.scan(pose, {}), ahead.scan(pose, {}));
+  }
+  const hal::Pose here{2, 3, 1.0, 0.0};
+  const auto before = ahead.scan(here, {});
+  ASSERT_TRUE(w.open_door("mid_door", 1, -1));
+  w.run_for(std::chrono::milliseconds(1600));
+  for (int c = 0; c < LidarSim::kChunks; ++c) ahead.prepare(here, c);
+  const auto after = ahead.scan(here, {});
+  LidarSim cold(w, p, 9);
+  for (int k = 0; k < 5; ++k) cold.scan(poses[k % 4], {});  // the same draws as `ahead` so far
+  expect_same_scan(cold.scan(here, {}), after);
+  // The door leaf no longer stops the rays straight ahead: something farther.
+  double ahead_before = 0, ahead_after = 0;
+  for (size_t i = 0; i < before.points.size(); ++i)
+    if (before.ring[i] == 7 && std::abs(before.points[i].y) < 0.01 && before.points[i].x > 0) ahead_before = before.points[i].x;
+  for (size_t i = 0; i < after.points.size(); ++i)
+    if (after.ring[i] == 7 && std::abs(after.points[i].y) < 0.01 && after.points[i].x > 0) ahead_after = after.points[i].x;
+  EXPECT_GT(ahead_after, ahead_before + 1.0);
 }
