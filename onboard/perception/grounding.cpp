@@ -1,5 +1,5 @@
 // Grounding a bounding box: LiDAR points in the box's frustum (own
-// projection), Euclidean clusters (PCL), median range of the nearest one
+// projection), Euclidean clusters (PCL's, euclidean_clusters.hpp), median range of the nearest one
 // that spans the box (not an occluder at its edge);
 // a ray through the map when the box holds too few points.
 #include "onboard/perception/grounding.hpp"
@@ -10,11 +10,8 @@
 #include <vector>
 
 #include "hal/object_vocabulary.hpp"  // hal::Rgb
+#include "onboard/perception/euclidean_clusters.hpp"
 
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-#include <pcl/search/kdtree.h>
-#include <pcl/segmentation/extract_clusters.h>
 
 namespace dvlc::onboard {
 
@@ -184,7 +181,7 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   const double camera_z = body.z + camera.mount_height;
 
   // The frustum: world points whose projection falls inside the box.
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
+  std::vector<hal::Point3f> cloud;
   std::vector<double> cloud_u, cloud_v;  // image column and row of each frustum point
   const hal::Pose& sweep = hints.scan_pose ? *hints.scan_pose : body;
   const double cy = std::cos(sweep.yaw), sy = std::sin(sweep.yaw);
@@ -197,11 +194,11 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
     if (std::hypot(wx - body.x, wy - body.y) > cfg.max_range) continue;
     const auto ip = project_world_point(camera, body, wx, wy, wz);
     if (!ip || ip->u < box.x_min || ip->u > box.x_max || ip->v < box.y_min || ip->v > box.y_max) continue;
-    cloud->push_back(pcl::PointXYZ(static_cast<float>(wx), static_cast<float>(wy), static_cast<float>(wz)));
+    cloud.push_back({static_cast<float>(wx), static_cast<float>(wy), static_cast<float>(wz)});
     cloud_u.push_back(ip->u);
     cloud_v.push_back(ip->v);
   }
-  r.points = static_cast<int>(cloud->size());
+  r.points = static_cast<int>(cloud.size());
 
   // Neighbouring rings lie farther apart the farther the object: at 7.7 m
   // the 2 degrees between a 16-ring LiDAR's rings are 0.27 m, and a bag
@@ -211,8 +208,8 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   // needs min_points up to 5 m and fewer beyond, by its own range (so that
   // four returns of debris at 4 m before a far survivor do not count).
   std::vector<double> frustum_ranges;
-  frustum_ranges.reserve(cloud->size());
-  for (const auto& q : *cloud) frustum_ranges.push_back(std::hypot(q.x - body.x, q.y - body.y));
+  frustum_ranges.reserve(cloud.size());
+  for (const auto& q : cloud) frustum_ranges.push_back(std::hypot(q.x - body.x, q.y - body.y));
   const double tolerance = std::max(cfg.cluster_tolerance, kRingSpreadRad * median(frustum_ranges));
   const int least = std::max(1, std::min(kLeastClusterPoints, cfg.min_points));
   auto needed = [&](double range) {
@@ -220,25 +217,19 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
     return std::clamp(static_cast<int>(std::lround(cfg.min_points * falloff)), least, std::max(least, cfg.min_points));
   };
 
-  if (static_cast<int>(cloud->size()) >= least) {
-    pcl::search::KdTree<pcl::PointXYZ>::Ptr tree(new pcl::search::KdTree<pcl::PointXYZ>);
-    tree->setInputCloud(cloud);
-    std::vector<pcl::PointIndices> found, clusters;
-    pcl::EuclideanClusterExtraction<pcl::PointXYZ> ec;
-    ec.setClusterTolerance(tolerance);
-    ec.setMinClusterSize(least);
-    ec.setMaxClusterSize(std::numeric_limits<int>::max());
-    ec.setSearchMethod(tree);
-    ec.setInputCloud(cloud);
-    ec.extract(found);
+  if (static_cast<int>(cloud.size()) >= least) {
+    struct Cluster {
+      std::vector<int> indices;
+    };
+    std::vector<Cluster> clusters;
     std::vector<double> cluster_range;  // median horizontal range of each kept cluster
-    for (auto& cl : found) {
+    for (auto& cl : euclidean_clusters(cloud, tolerance, least)) {
       std::vector<double> ranges;
-      ranges.reserve(cl.indices.size());
-      for (int i : cl.indices) ranges.push_back(frustum_ranges[static_cast<size_t>(i)]);
+      ranges.reserve(cl.size());
+      for (int i : cl) ranges.push_back(frustum_ranges[static_cast<size_t>(i)]);
       const double range = median(ranges);
-      if (static_cast<int>(cl.indices.size()) < needed(range)) continue;
-      clusters.push_back(std::move(cl));
+      if (static_cast<int>(cl.size()) < needed(range)) continue;
+      clusters.push_back({std::move(cl)});
       cluster_range.push_back(range);
     }
     // How much of the box's width each cluster spans in the image. The
@@ -293,7 +284,7 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
       if (range < best_range) {
         std::vector<double> heights;
         heights.reserve(cl.indices.size());
-        for (int i : cl.indices) heights.push_back((*cloud)[static_cast<size_t>(i)].z);
+        for (int i : cl.indices) heights.push_back(cloud[static_cast<size_t>(i)].z);
         best_range = range;
         r.range = range;
         r.z = median(heights);
