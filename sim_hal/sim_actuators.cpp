@@ -37,6 +37,11 @@ void SimLidar::prepare(int chunk) {
   lidar_.prepare(body_.pose(), chunk);
 }
 
+void SimLidar::prefinish() {
+  if (started_ && world_.now() < next_) return;
+  lidar_.prefinish(body_.pose(), world_.now());
+}
+
 SimCamera::SimCamera(const World& world, const Body& body, hal::CameraInfo info, double rate_hz)
     : world_(world), body_(body), info_(std::move(info)), camera_(world), period_(period_of(rate_hz)) {}
 

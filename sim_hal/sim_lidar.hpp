@@ -17,6 +17,10 @@ class SimLidar final : public hal::Lidar {
   // chunks, cast ahead (distinct chunks may be prepared at once, on several
   // threads; the sweep poll() then returns is the same either way).
   void prepare(int chunk);
+  // When a sweep is due now: the sweep itself, noise included, made ahead
+  // (after every chunk was prepared; poll() hands it out if the body has not
+  // moved, else makes it anew from the same noise stream state).
+  void prefinish();
   double max_range() const override { return lidar_.params().max_range; }
   double mount_height() const override { return lidar_.params().mount_height; }
   const LidarStats& stats() const { return lidar_.stats(); }

@@ -8,7 +8,7 @@
 namespace dvlc::sim {
 
 LidarSim::LidarSim(const World& world, LidarParams params, uint64_t seed)
-    : world_(world), params_(params), rng_(seed) {
+    : world_(world), params_(params), rng_(seed), rng_before_(seed) {
   const int n = std::max(1, params_.rings);
   for (int k = 0; k < n; ++k) {
     const double el = n == 1 ? 0.0
@@ -60,14 +60,49 @@ hal::LidarScan LidarSim::scan(const hal::Pose& body, hal::Time stamp) {
 }
 
 void LidarSim::scan_into(const hal::Pose& body, hal::Time stamp, hal::LidarScan& out) {
+  if (pending_) {
+    if (pending_key_ == key_of(body) && pending_stamp_ == stamp) {
+      pending_ = false;
+      std::swap(out, pending_scan_);
+      stats_.scans += pending_stats_.scans;
+      stats_.points += pending_stats_.points;
+      stats_.dropped += pending_stats_.dropped;
+      return;
+    }
+    drop_pending();
+  }
+  for (int i = 0; i < kChunks; ++i) prepare(body, i);  // what was not prepared ahead
+  render(stamp, out, stats_);
+}
+
+void LidarSim::prefinish(const hal::Pose& body, hal::Time stamp) {
+  const GeometryKey key = key_of(body);
+  if (pending_) {
+    if (pending_key_ == key && pending_stamp_ == stamp) return;
+    drop_pending();
+  }
+  for (int i = 0; i < kChunks; ++i) prepare(body, i);
+  rng_before_ = rng_;
+  pending_stats_ = {};
+  render(stamp, pending_scan_, pending_stats_);
+  pending_ = true;
+  pending_key_ = key;
+  pending_stamp_ = stamp;
+}
+
+void LidarSim::drop_pending() {
+  pending_ = false;
+  rng_ = rng_before_;
+}
+
+void LidarSim::render(hal::Time stamp, hal::LidarScan& out, LidarStats& st) {
   out.stamp = stamp;
   out.points.clear();
   out.ring.clear();
   const size_t cap = static_cast<size_t>(params_.columns) * tan_.size();
   out.points.reserve(cap);
   out.ring.reserve(cap);
-  ++stats_.scans;
-  for (int i = 0; i < kChunks; ++i) prepare(body, i);  // what was not prepared ahead
+  ++st.scans;
   const int rings = static_cast<int>(tan_.size());
   const double rmin = params_.min_range, rmax = params_.max_range;
   const bool noisy = params_.range_sigma > 0, drops = params_.dropout_rate > 0;
@@ -79,7 +114,7 @@ void LidarSim::scan_into(const hal::Pose& body, hal::Time stamp, hal::LidarScan&
       double r = dh * sec_[k];
       if (!(r >= rmin && r <= rmax)) continue;
       if (drops && rng_.uniform() < params_.dropout_rate) {
-        ++stats_.dropped;
+        ++st.dropped;
         continue;
       }
       if (noisy) r += params_.range_sigma * rng_.gaussian();
@@ -88,7 +123,7 @@ void LidarSim::scan_into(const hal::Pose& body, hal::Time stamp, hal::LidarScan&
       out.ring.push_back(static_cast<uint8_t>(k));
     }
   }
-  stats_.points += out.points.size();
+  st.points += out.points.size();
 }
 
 }  // namespace dvlc::sim

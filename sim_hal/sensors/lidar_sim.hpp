@@ -10,7 +10,10 @@
 // (prepare()), then the noise, drawn in column and ring order from the one
 // stream (scan_into()). Geometry prepared for the same pose and the same
 // obstacle map version is used as it is, so a sweep is the same whether or
-// not, and on whichever threads, it was prepared.
+// not, and on whichever threads, it was prepared. The noise pass too may be
+// done ahead (prefinish()) for a sweep expected at a given time and pose:
+// the stream's state before it is kept, and a sweep then asked for another
+// time or pose starts again from that state, as if nothing had been drawn.
 #include <cstdint>
 #include <vector>
 
@@ -55,6 +58,9 @@ class LidarSim {
   // The geometry of chunk `chunk` (0 .. kChunks - 1) of a sweep from `body`;
   // calls for distinct chunks may run at once (nothing else may).
   void prepare(const hal::Pose& body, int chunk);
+  // The whole sweep scan_into(body, stamp) would return, made now (after
+  // prepare(); not at once with anything else on this LidarSim).
+  void prefinish(const hal::Pose& body, hal::Time stamp);
 
   const LidarParams& params() const { return params_; }
   const LidarStats& stats() const { return stats_; }
@@ -74,6 +80,10 @@ class LidarSim {
     GeometryKey key;
   };
   GeometryKey key_of(const hal::Pose& body) const;
+  // The noise pass over the prepared geometry, counting into `st`.
+  void render(hal::Time stamp, hal::LidarScan& out, LidarStats& st);
+  // Forgets a sweep made ahead, and the draws it took.
+  void drop_pending();
 
   const World& world_;
   LidarParams params_;
@@ -83,6 +93,14 @@ class LidarSim {
   std::vector<Chunk> chunks_;
   std::vector<double> range_h_;  // noise-free horizontal range, column-major (column * rings + ring)
   LidarStats stats_;
+  // A sweep made ahead (prefinish), for this pose and stamp, with the
+  // stream as it was before it and the counts it adds when handed out.
+  bool pending_ = false;
+  GeometryKey pending_key_;
+  hal::Time pending_stamp_{0};
+  hal::LidarScan pending_scan_;
+  LidarStats pending_stats_;
+  SensorRng rng_before_;
 };
 
 }  // namespace dvlc::sim

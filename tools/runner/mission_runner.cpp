@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -163,6 +164,7 @@ Report run_mission(const RunOptions& opt) {
   for (auto& m : team) m.agent->start_mission(sc.mission.instruction);
   flush_events();
   TickPool pool(faults ? 1 : tick_threads(opt.threads, team.size()));
+  std::vector<std::atomic<int>> chunks_left(team.size());  // LiDAR chunks still to cast, per robot
   bus.defer_posts(pool.threads() > 1);
 
   std::unique_ptr<sim::TopdownRenderer> topdown;
@@ -208,12 +210,16 @@ Report run_mission(const RunOptions& opt) {
       for (auto* c : cans) c->step();
       world.step();
     }
-    // The LiDAR sweeps due now, cast ahead in chunks on all threads (the
-    // agents' ticks below, one job per robot, balance worse).
+    // The LiDAR sweeps due now, made ahead on all threads (the agents'
+    // ticks below, one job per robot, balance worse): their geometry in
+    // chunks, then the noise of each by the job that finished its last chunk.
+    for (auto& c : chunks_left) c.store(sim::LidarSim::kChunks);
     pool.run(team.size() * sim::LidarSim::kChunks, [&](size_t j) {
-      auto& m = team[j / sim::LidarSim::kChunks];
-      if (!(faults && faults->down(m.robot->config().id)))
-        m.robot->lidar().prepare(static_cast<int>(j % sim::LidarSim::kChunks));
+      const size_t k = j / sim::LidarSim::kChunks;
+      auto& m = team[k];
+      if (faults && faults->down(m.robot->config().id)) return;
+      m.robot->lidar().prepare(static_cast<int>(j % sim::LidarSim::kChunks));
+      if (chunks_left[k].fetch_sub(1) == 1) m.robot->lidar().prefinish();
     });
     pool.run(team.size(), [&](size_t k) {
       if (!(faults && faults->down(team[k].robot->config().id))) team[k].agent->tick();

@@ -195,3 +195,27 @@ TEST(LidarSim, PreparedChunksGiveTheSameSweep) {
     if (after.ring[i] == 7 && std::abs(after.points[i].y) < 0.01 && after.points[i].x > 0) ahead_after = after.points[i].x;
   EXPECT_GT(ahead_after, ahead_before + 1.0);
 }
+
+// A sweep made ahead (prefinish) is the sweep asked for at that time and
+// pose; asked for another time or pose, it is made anew from the noise
+// stream's state before it, so the stream goes on as if never drawn ahead.
+TEST(LidarSim, SweepsMadeAheadLeaveTheNoiseStreamAsItWas) {
+  World w(test::two_rooms(DoorState::Closed));
+  LidarParams p;
+  p.range_sigma = 0.02;
+  p.dropout_rate = 0.1;
+  LidarSim fresh(w, p, 4), ahead(w, p, 4);
+  const hal::Pose a{2, 3, 1.0, 0.3}, b{2.2, 3, 1.0, 0.3};
+  const hal::Time t1 = hal::from_seconds(0.1), t2 = hal::from_seconds(0.2), t3 = hal::from_seconds(0.3);
+  ahead.prefinish(a, t1);  // taken as expected
+  expect_same_scan(fresh.scan(a, t1), ahead.scan(a, t1));
+  ahead.prefinish(a, t2);  // the body moved before the sweep
+  expect_same_scan(fresh.scan(b, t2), ahead.scan(b, t2));
+  ahead.prefinish(b, t3);  // taken later than expected
+  ahead.prefinish(b, t3);  // (twice: the same sweep)
+  const hal::Time t4 = hal::from_seconds(0.4);
+  expect_same_scan(fresh.scan(b, t4), ahead.scan(b, t4));
+  EXPECT_EQ(fresh.stats().scans, ahead.stats().scans);
+  EXPECT_EQ(fresh.stats().points, ahead.stats().points);
+  EXPECT_EQ(fresh.stats().dropped, ahead.stats().dropped);
+}
