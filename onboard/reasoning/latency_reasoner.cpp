@@ -39,7 +39,8 @@ Ticket LatencyReasoner::submit(ReasonerRequest request) {
   p.ready = clock_.now() + p.latency;
   p.request = std::move(request);
   ++stats_.calls;
-  pending_.emplace(t, std::move(p));
+  const auto it = pending_.emplace(t, std::move(p)).first;
+  if (answerer_) answerer_->expect(t, it->second.request);
   return t;
 }
 
@@ -49,7 +50,7 @@ std::optional<ReasonerReply> LatencyReasoner::poll(Ticket ticket) {
   const Pending& p = it->second;
   ReasonerReply r;
   if (answerer_) {
-    r = answerer_->answer(p.request);
+    r = answerer_->answer_expected(ticket, p.request);
   } else {
     r.ok = false;
     r.error = "no answerer";
@@ -66,6 +67,8 @@ std::optional<ReasonerReply> LatencyReasoner::poll(Ticket ticket) {
   return r;
 }
 
-void LatencyReasoner::cancel(Ticket ticket) { pending_.erase(ticket); }
+void LatencyReasoner::cancel(Ticket ticket) {
+  if (pending_.erase(ticket) && answerer_) answerer_->forget(ticket);
+}
 
 }  // namespace dvlc::onboard

@@ -4,7 +4,9 @@
 // latency. The answer is computed then, at the first poll that finds it due
 // (never for a cancelled request), so the caller's submit costs no reasoning
 // compute; the answerer must answer from the request alone (the built-in
-// reasoner does), as the order of answer() calls follows the polls. Latency per call = mean (per prompt
+// reasoner does), as the order of answer() calls follows the polls. Each
+// request is announced to the answerer at submit (ImmediateAnswerer::expect),
+// which may start on it ahead (tools' AheadAnswerer, on its own thread). Latency per call = mean (per prompt
 // type, else the default) x (1 + jitter x u), u uniform in [-1, 1) from a
 // counter-based hash of (seed, call number): deterministic for a seed and
 // the order of calls.

@@ -51,6 +51,13 @@ class ImmediateAnswerer {
   virtual ~ImmediateAnswerer() = default;
   virtual ReasonerReply answer(const ReasonerRequest& request) = 0;
   virtual std::string name() const = 0;
+  // LatencyReasoner announces each request when it is submitted (expect,
+  // with its ticket), asks for its answer once due (answer_expected) or
+  // drops it (forget). An answerer that answers from the request alone may
+  // start on it ahead; the default answers when asked.
+  virtual void expect(uint64_t /*ticket*/, const ReasonerRequest& /*request*/) {}
+  virtual ReasonerReply answer_expected(uint64_t /*ticket*/, const ReasonerRequest& request) { return answer(request); }
+  virtual void forget(uint64_t /*ticket*/) {}
 };
 
 }  // namespace dvlc::onboard

@@ -12,11 +12,12 @@
 #include "onboard/reasoning/recording_reasoner.hpp"
 #include "onboard/reasoning/replay_reasoner.hpp"
 #include "onboard/reasoning/validating_reasoner.hpp"
+#include "tools/runner/ahead_answerer.hpp"
 
 namespace dvlc::tools {
 
 // The stacks, per robot (the agent sees the outermost):
-//   builtin: [Recording] -> Latency(Builtin)                    modelled latency
+//   builtin: [Recording] -> Latency(Ahead(Builtin))             modelled latency, answered ahead
 //   http:    Validating(Builtin fallback) -> [Recording] -> Http
 //   replay:  Validating(Builtin fallback) -> [Recording] -> Replay
 // Recording sits under the validator, so a transcript holds what the model
@@ -140,7 +141,9 @@ std::unique_ptr<onboard::Reasoner> make_reasoner(const RunOptions& opt, int robo
     lm.seed = opt.seed * 1000003ULL + static_cast<uint64_t>(robot);
     return recorded(opt,
                     std::make_unique<onboard::LatencyReasoner>(
-                        std::make_unique<onboard::BuiltinReasoner>(builtin_seed(opt, robot)), clock, lm),
+                        std::make_unique<AheadAnswerer>(
+                            std::make_unique<onboard::BuiltinReasoner>(builtin_seed(opt, robot))),
+                        clock, lm),
                     clock);
   }
   if (opt.reasoner == "http") {
