@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
+#include <vector>
 
 
 namespace dvlc::onboard {
@@ -22,6 +22,50 @@ struct Node {
     if (h != o.h) return h > o.h;
     return idx > o.idx;
   }
+};
+
+// A 4-ary heap with std::priority_queue<Node>'s top (the node no other is
+// ordered after). Node's order is total (f, then h, then index; equal keys
+// are the same node), so nodes come off in the same sequence whatever the
+// heap's shape: the same search as with std::priority_queue, in fewer
+// cache lines per pop.
+class NodeHeap {
+ public:
+  bool empty() const { return v_.empty(); }
+  const Node& top() const { return v_.front(); }
+  void push(const Node& n) {
+    v_.push_back(n);
+    size_t i = v_.size() - 1;
+    while (i > 0) {
+      const size_t p = (i - 1) / 4;
+      if (!(v_[p] < n)) break;
+      v_[i] = v_[p];
+      i = p;
+    }
+    v_[i] = n;
+  }
+  void pop() {
+    const Node last = v_.back();
+    v_.pop_back();
+    const size_t n = v_.size();
+    if (n == 0) return;
+    size_t i = 0;
+    for (;;) {
+      const size_t c = 4 * i + 1;
+      if (c >= n) break;
+      size_t best = c;
+      const size_t end = std::min(c + 4, n);
+      for (size_t k = c + 1; k < end; ++k)
+        if (v_[best] < v_[k]) best = k;
+      if (!(last < v_[best])) break;
+      v_[i] = v_[best];
+      i = best;
+    }
+    v_[i] = last;
+  }
+
+ private:
+  std::vector<Node> v_;
 };
 
 double octile(int dx, int dy) {
@@ -114,7 +158,7 @@ std::optional<GridPath> Astar::plan(const GridMap& map, hal::Vec2 from, hal::Vec
   const double res = map.resolution();
   const auto heur = [&](int x, int y) { return res * octile(goal->x - x, goal->y - y); };
 
-  std::priority_queue<Node> open;
+  NodeHeap open;
   const size_t s = map.index(*start), t = map.index(*goal);
   g[s] = 0;
   open.push({heur(start->x, start->y), heur(start->x, start->y), static_cast<uint32_t>(s)});
