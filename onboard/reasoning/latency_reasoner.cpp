@@ -37,10 +37,10 @@ Ticket LatencyReasoner::submit(ReasonerRequest request) {
   Pending p;
   p.latency = latency_for(request.type, call_++);
   p.ready = clock_.now() + p.latency;
-  p.request = std::move(request);
+  p.request = std::make_shared<const ReasonerRequest>(std::move(request));
   ++stats_.calls;
-  const auto it = pending_.emplace(t, std::move(p)).first;
-  if (answerer_) answerer_->expect(t, it->second.request);
+  if (answerer_) answerer_->expect(t, p.request);
+  pending_.emplace(t, std::move(p));
   return t;
 }
 
@@ -50,13 +50,13 @@ std::optional<ReasonerReply> LatencyReasoner::poll(Ticket ticket) {
   const Pending& p = it->second;
   ReasonerReply r;
   if (answerer_) {
-    r = answerer_->answer_expected(ticket, p.request);
+    r = answerer_->answer_expected(ticket, *p.request);
   } else {
     r.ok = false;
     r.error = "no answerer";
   }
   r.ticket = ticket;
-  r.type = p.request.type;
+  r.type = p.request->type;
   r.latency = p.latency;
   pending_.erase(it);
   stats_.latency_total_s += hal::to_seconds(r.latency);

@@ -46,7 +46,7 @@ class LatencyReasoner final : public Reasoner {
   struct Pending {
     hal::Time ready{0};
     hal::Duration latency{0};
-    ReasonerRequest request;  // answered at the first poll once ready
+    std::shared_ptr<const ReasonerRequest> request;  // answered at the first poll once ready (or ahead)
   };
   std::unique_ptr<ImmediateAnswerer> answerer_;
   const hal::Clock& clock_;

@@ -55,7 +55,7 @@ class ImmediateAnswerer {
   // with its ticket), asks for its answer once due (answer_expected) or
   // drops it (forget). An answerer that answers from the request alone may
   // start on it ahead; the default answers when asked.
-  virtual void expect(uint64_t /*ticket*/, const ReasonerRequest& /*request*/) {}
+  virtual void expect(uint64_t /*ticket*/, std::shared_ptr<const ReasonerRequest> /*request*/) {}
   virtual ReasonerReply answer_expected(uint64_t /*ticket*/, const ReasonerRequest& request) { return answer(request); }
   virtual void forget(uint64_t /*ticket*/) {}
 };

@@ -14,12 +14,12 @@ AheadAnswerer::~AheadAnswerer() {
   worker_.join();
 }
 
-void AheadAnswerer::expect(uint64_t ticket, const onboard::ReasonerRequest& request) {
+void AheadAnswerer::expect(uint64_t ticket, std::shared_ptr<const onboard::ReasonerRequest> request) {
   {
     std::lock_guard<std::mutex> lock(mu_);
     Job& j = jobs_[ticket];
     j = Job{};
-    j.request = request;
+    j.request = std::move(request);
     queue_.push_back(ticket);
   }
   wake_.notify_one();
@@ -35,7 +35,7 @@ void AheadAnswerer::work() {
     auto it = jobs_.find(ticket);
     if (it == jobs_.end() || it->second.state != State::Queued) continue;  // forgotten, or taken by the caller
     it->second.state = State::Running;
-    const onboard::ReasonerRequest* request = &it->second.request;  // map nodes stay put
+    const std::shared_ptr<const onboard::ReasonerRequest> request = it->second.request;
     lock.unlock();
     onboard::ReasonerReply reply = inner_->answer(*request);
     lock.lock();

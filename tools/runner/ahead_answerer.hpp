@@ -40,7 +40,7 @@ class AheadAnswerer final : public onboard::ImmediateAnswerer {
 
   onboard::ReasonerReply answer(const onboard::ReasonerRequest& request) override { return inner_->answer(request); }
   std::string name() const override { return inner_->name(); }
-  void expect(uint64_t ticket, const onboard::ReasonerRequest& request) override;
+  void expect(uint64_t ticket, std::shared_ptr<const onboard::ReasonerRequest> request) override;
   onboard::ReasonerReply answer_expected(uint64_t ticket, const onboard::ReasonerRequest& request) override;
   void forget(uint64_t ticket) override;
   AheadAnswererStats stats() const;
@@ -50,7 +50,7 @@ class AheadAnswerer final : public onboard::ImmediateAnswerer {
   struct Job {
     State state = State::Queued;
     bool forgotten = false;
-    onboard::ReasonerRequest request;
+    std::shared_ptr<const onboard::ReasonerRequest> request;  // shared with the LatencyReasoner, never changed
     std::optional<onboard::ReasonerReply> reply;
   };
   void work();
