@@ -17,14 +17,12 @@
 // computeRayKeys visits, one bit-mask OR per column instead of one key per
 // voxel. Voxel updates reach the octree's leaves from a cached node eight
 // voxels up (BandOcTree): one short descent instead of OctoMap's two full
-// ones (search, then updateNodeRecurs) per update, and the leaves reached
-// are kept per block, so a voxel updated again costs no descent at all.
+// ones (search, then updateNodeRecurs) per update.
 #include "onboard/mapping/occupancy_mapper.hpp"
 
 #include <octomap/OcTree.h>
 
 #include <algorithm>
-#include <array>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -112,7 +110,6 @@ struct OccupancyMapper::Impl {
     bny = ((ky_off + g.height - 1) >> 3) - by0 + 1;
     bnz = ((zk0 + nz - 1) >> 3) - bz0 + 1;
     blocks.assign(static_cast<size_t>(bnx) * bny * bnz, nullptr);
-    block_leaves.resize(blocks.size());
   }
 
   MapperConfig cfg;
@@ -133,11 +130,6 @@ struct OccupancyMapper::Impl {
   int cx_of_key = 0, cy_of_key = 0, lvl_of_key = 0;  // cell = floor(coord / res) + these
   int bx0 = 0, by0 = 0, bz0 = 0, bnx = 0, bny = 0, bnz = 0;
   std::vector<octomap::OcTreeNode*> blocks;
-  // Per block, once it is reached, the leaves of its 8 x 8 x 8 voxels as
-  // they are reached: nodes are never pruned or deleted, so a leaf found
-  // stays the leaf a descent finds.
-  using BlockLeaves = std::array<octomap::OcTreeNode*, 512>;
-  std::vector<std::unique_ptr<BlockLeaves>> block_leaves;
   MapperStats stats;
 
   uint64_t all_levels() const { return nz >= 64 ? ~uint64_t{0} : ((uint64_t{1} << nz) - 1); }
@@ -206,14 +198,9 @@ struct OccupancyMapper::Impl {
   octomap::OcTreeNode* leaf(const octomap::OcTreeKey& k) {
     const size_t b = (static_cast<size_t>((k[2] >> 3) - bz0) * bny + static_cast<size_t>((k[1] >> 3) - by0)) * bnx +
                      static_cast<size_t>((k[0] >> 3) - bx0);
-    std::unique_ptr<BlockLeaves>& slots = block_leaves[b];
-    if (!slots) slots = std::make_unique<BlockLeaves>(BlockLeaves{});
-    octomap::OcTreeNode*& node = (*slots)[(k[0] & 7u) | ((k[1] & 7u) << 3) | ((k[2] & 7u) << 6)];
-    if (node) return node;
     octomap::OcTreeNode*& block = blocks[b];
     if (!block) block = tree.descend(nullptr, k, 0, BandOcTree::kBlockDepth);
-    node = tree.descend(block, k, BandOcTree::kBlockDepth, static_cast<int>(tree.getTreeDepth()));
-    return node;
+    return tree.descend(block, k, BandOcTree::kBlockDepth, static_cast<int>(tree.getTreeDepth()));
   }
 
   // Free voxels of the segment a -> b (coordinates already divided by the
@@ -451,10 +438,7 @@ void OccupancyMapper::unmark_obstacle(hal::Vec2 p) {
 size_t OccupancyMapper::memory_bytes() const {
   const Impl& m = *impl_;
   const size_t n = m.own.size();
-  size_t leaf_slots = 0;
-  for (const auto& b : m.block_leaves) leaf_slots += b ? sizeof(Impl::BlockLeaves) : 0;
-  return m.tree.memoryUsage() + n * (3 * sizeof(Cell) + 6 * sizeof(uint64_t) + 2) + leaf_slots +
-         m.block_leaves.size() * sizeof(std::unique_ptr<Impl::BlockLeaves>) +
+  return m.tree.memoryUsage() + n * (3 * sizeof(Cell) + 6 * sizeof(uint64_t) + 2) +
          (m.touched.capacity() + m.changed.capacity()) * sizeof(uint32_t);
 }
 
