@@ -263,7 +263,14 @@ struct OccupancyMapper::Impl {
     const bool is_occ = (occ[i] & bit) != 0;
     if ((sat[i] & bit) && is_occ == occupied) return;  // clamped: no change possible
     octomap::OcTreeNode* node = leaf(key_of(i, lvl));
-    tree.updateNodeLogOdds(node, occupied ? hit_log : miss_log);
+    // OctoMap's updateNodeLogOdds, inline: OcTreeNode::addValue (a float
+    // add), then the clamping.
+    float v = node->getLogOdds() + (occupied ? hit_log : miss_log);
+    if (v < min_log)
+      v = min_log;
+    else if (v > max_log)
+      v = max_log;
+    node->setLogOdds(v);
     ++stats.voxel_updates;
     known[i] |= bit;
     const float l = node->getLogOdds();

@@ -37,8 +37,9 @@ Ticket LatencyReasoner::submit(ReasonerRequest request) {
   Pending p;
   p.latency = latency_for(request.type, call_++);
   p.ready = clock_.now() + p.latency;
-  p.request = std::move(request);
+  p.request = std::make_shared<const ReasonerRequest>(std::move(request));
   ++stats_.calls;
+  if (answerer_) answerer_->expect(t, p.request);
   pending_.emplace(t, std::move(p));
   return t;
 }
@@ -49,13 +50,13 @@ std::optional<ReasonerReply> LatencyReasoner::poll(Ticket ticket) {
   const Pending& p = it->second;
   ReasonerReply r;
   if (answerer_) {
-    r = answerer_->answer(p.request);
+    r = answerer_->answer_expected(ticket, *p.request);
   } else {
     r.ok = false;
     r.error = "no answerer";
   }
   r.ticket = ticket;
-  r.type = p.request.type;
+  r.type = p.request->type;
   r.latency = p.latency;
   pending_.erase(it);
   stats_.latency_total_s += hal::to_seconds(r.latency);
@@ -66,6 +67,8 @@ std::optional<ReasonerReply> LatencyReasoner::poll(Ticket ticket) {
   return r;
 }
 
-void LatencyReasoner::cancel(Ticket ticket) { pending_.erase(ticket); }
+void LatencyReasoner::cancel(Ticket ticket) {
+  if (pending_.erase(ticket) && answerer_) answerer_->forget(ticket);
+}
 
 }  // namespace dvlc::onboard
