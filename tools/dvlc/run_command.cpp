@@ -1,9 +1,12 @@
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "tools/dvlc/commands.hpp"
+#include "sim_hal/world/scenario_writer.hpp"
+#include "sim_hal/world/world_generator.hpp"
 #include "tools/runner/mission_runner.hpp"
 
 namespace dvlc::tools {
@@ -33,6 +36,28 @@ void print_outcome(const Report& r, const std::string& out) {
     fmt::print("  report: {0}/report.json, {0}/report.md; pictures: {0}/tracks.png, {0}/animation.gif, {0}/minimaps/\n", out);
 }
 
+// "gen:KIND:N": building N of that kind, written to OUT/scenario.yaml (the
+// file that was run, next to its report); the path of that file.
+std::string generated_scenario(const std::string& spec, const std::string& out_dir) {
+  const auto second = spec.find(':', 4);
+  const std::string kind_name = spec.substr(4, second == std::string::npos ? std::string::npos : second - 4);
+  const auto kind = sim::parse_world_kind(kind_name);
+  if (!kind) throw std::runtime_error(fmt::format("{}: unknown building kind '{}' (home, hospital, ruins)", spec, kind_name));
+  uint64_t n = 1;
+  if (second != std::string::npos) {
+    const std::string num = spec.substr(second + 1);
+    if (num.empty() || num.find_first_not_of("0123456789") != std::string::npos)
+      throw std::runtime_error(fmt::format("{}: one building number expected after the kind (gen:{}:7)", spec, kind_name));
+    n = std::stoull(num);
+  }
+  std::filesystem::create_directories(out_dir);
+  const std::string path = (std::filesystem::path(out_dir) / "scenario.yaml").string();
+  std::string why;
+  if (!sim::write_scenario_file(sim::generate_scenario(*kind, n), path, &why))
+    throw std::runtime_error(fmt::format("{}: {}", path, why));
+  return path;
+}
+
 int execute(const RunArgs& a) {
   RunOptions opt = a.opt;
   opt.policy = a.policy == "greedy" ? onboard::Policy::Greedy : onboard::Policy::Dvlc;
@@ -48,6 +73,7 @@ int execute(const RunArgs& a) {
     }
   }
   try {
+    if (opt.scenario.rfind("gen:", 0) == 0) opt.scenario = generated_scenario(opt.scenario, opt.out_dir);
     const Report r = run_mission(opt);
     print_outcome(r, opt.out_dir);
     return 0;
@@ -109,7 +135,8 @@ void add_options(CLI::App* c, RunArgs& a) {
 void add_run_command(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<RunArgs>();
   auto* c = app.add_subcommand("run", "run one mission in-process on the virtual clock");
-  c->add_option("--scenario", a->opt.scenario, "scenario name (config/scenarios) or file")->required();
+  c->add_option("--scenario", a->opt.scenario, "scenario name (config/scenarios), file, or gen:KIND:N (a generated building)")
+      ->required();
   c->add_option("--out", a->opt.out_dir, "output folder for report.json and pictures")->required();
   add_options(c, *a);
   c->callback([a, &exit_code] { exit_code = execute(*a); });

@@ -9,3 +9,11 @@ dvlc_test(NAME test_run_threads
   DEPS dvlc_runner
   LABELS integration
   TIMEOUT 300)
+# `dvlc run --scenario gen:KIND:N` (a generated building, written next to
+# the report).
+if(TARGET dvlc)
+  add_test(NAME dvlc_run_generated_building
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_generated.sh $<TARGET_FILE:dvlc> ${CMAKE_CURRENT_BINARY_DIR}/run_generated)
+  set_tests_properties(dvlc_run_generated_building PROPERTIES
+    LABELS integration TIMEOUT 300 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
