@@ -62,7 +62,9 @@ struct CandidateScore {
 // taken back over a CAN-mission failure later traced to another change, and
 // is worth trying again on several seeds per building. Tried again (session
 // of 2026-12-14, generated homes 1-20): 75 % success and 140.9 s mean
-// against 80 % and 94.8 s; kept at 120 px.
+// against 80 % and 94.8 s; and after that session's room fixes, homes
+// 95 % / 191.3 s against 100 % / 114.9 s, hospitals 95 % / 70.6 s against
+// 95 % / 74.5 s. Kept at 120 px.
 constexpr double kUnknownWeight = 120.0;
 constexpr int kUnknownRingPx = minimap::kCandidateHalfSize + 18;
 std::vector<CandidateScore> score_candidates(const ExplorationRequest& r);
