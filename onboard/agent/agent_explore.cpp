@@ -101,18 +101,18 @@ std::vector<Candidate> Agent::current_candidates() {
   std::vector<Candidate> kept;
   for (size_t i = 0; i < all.size(); ++i)
     if (usable(all[i], unseen[i])) kept.push_back(all[i]);
+  // A cue of this robot's own that joins in where none is kept within tau_m.
+  auto join_apart = [&](Candidate c, bool unseen_cue) {
+    if (!usable(c, unseen_cue)) return;
+    for (const auto& k : kept)
+      if (dist(k.position, c.position) < cfg_.candidates.tau_m) return;
+    c.source_robot = cfg_.self.id;
+    kept.push_back(std::move(c));
+  };
   // Room boundaries miss open ends (a corridor running into the unknown):
   // with fewer cues than robots, the frontiers of the map join in.
-  if (kept.size() < cfg_.team.size()) {
-    for (auto& f : frontier_candidates(map, cfg_.candidates)) {
-      if (!usable(f, false)) continue;
-      bool near = false;
-      for (const auto& k : kept) near = near || dist(k.position, f.position) < cfg_.candidates.tau_m;
-      if (near) continue;
-      f.source_robot = cfg_.self.id;
-      kept.push_back(f);
-    }
-  }
+  if (kept.size() < cfg_.team.size())
+    for (auto& f : frontier_candidates(map, cfg_.candidates)) join_apart(std::move(f), false);
   // Rooms mapped from outside (the LiDAR reaches in through a doorway) that
   // nobody has looked at from inside: with too few other cues, a viewpoint
   // in each. Gen home_4: a dining room mapped from its doorway, the garage
@@ -131,11 +131,7 @@ std::vector<Candidate> Agent::current_candidates() {
       c.semantic = true;
       c.label = "unseen room";
       c.room_id = u.room_id;
-      c.source_robot = cfg_.self.id;
-      if (!usable(c, true)) continue;
-      bool near = false;
-      for (const auto& k : kept) near = near || dist(k.position, c.position) < cfg_.candidates.tau_m;
-      if (!near) kept.push_back(c);
+      join_apart(std::move(c), true);
     }
   }
   std::sort(kept.begin(), kept.end(), [](const Candidate& a, const Candidate& b) {

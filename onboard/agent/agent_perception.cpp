@@ -418,21 +418,9 @@ hal::Vec2 Agent::entry_point(const RoomRegion& region, CellIndex here) const {
     bool through_walls;
   };
   for (const Tier tier : {Tier{kEnteredMarginM + kEntryExtraMarginM, true}, Tier{kEnteredMarginM, true},
-                          Tier{kEnteredMarginM + kEntryExtraMarginM, false}, Tier{kEnteredMarginM, false}}) {
-    long best = -1;
-    CellIndex pick{-1, -1};
-    for (int y = region.min_y; y <= region.max_y; ++y)
-      for (int x = region.min_x; x <= region.max_x; ++x) {
-        const long d = static_cast<long>(x - here.x) * (x - here.x) + static_cast<long>(y - here.y) * (y - here.y);
-        if (best >= 0 && d >= best) continue;
-        const CellIndex c{x, y};
-        if (g.at(c) != Cell::Free || !classified_rooms_.well_inside(g, c, region.id, tier.margin, tier.through_walls))
-          continue;
-        best = d;
-        pick = c;
-      }
-    if (best >= 0) return g.to_world(pick);
-  }
+                          Tier{kEnteredMarginM + kEntryExtraMarginM, false}, Tier{kEnteredMarginM, false}})
+    if (const auto c = classified_rooms_.nearest_well_inside(g, region, here, tier.margin, tier.through_walls))
+      return g.to_world(*c);
   return region.centroid;
 }
 

@@ -323,4 +323,22 @@ bool RoomSegmentation::well_inside(const GridMap& g, CellIndex c, int room, doub
   return true;
 }
 
+std::optional<CellIndex> RoomSegmentation::nearest_well_inside(const GridMap& g, const RoomRegion& region,
+                                                                CellIndex from, double margin_m,
+                                                                bool through_walls) const {
+  long best = -1;
+  CellIndex pick{-1, -1};
+  for (int y = region.min_y; y <= region.max_y; ++y)
+    for (int x = region.min_x; x <= region.max_x; ++x) {
+      const long d = static_cast<long>(x - from.x) * (x - from.x) + static_cast<long>(y - from.y) * (y - from.y);
+      if (best >= 0 && d >= best) continue;
+      const CellIndex c{x, y};
+      if (g.at(c) != Cell::Free || !well_inside(g, c, region.id, margin_m, through_walls)) continue;
+      best = d;
+      pick = c;
+    }
+  if (best < 0) return std::nullopt;
+  return pick;
+}
+
 }  // namespace dvlc::onboard

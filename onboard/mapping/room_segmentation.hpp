@@ -4,6 +4,7 @@
 // remaining blobs are the room seeds, and every free cell is given the label
 // of the nearest seed it reaches. Each region keeps the scene description
 // nearest to it.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,10 @@ struct RoomSegmentation {
   // `through_walls` (then c is also margin_m clear of the walls it shares
   // with other explored rooms: a goal in the room's open middle).
   bool well_inside(const GridMap& g, CellIndex c, int room, double margin_m, bool through_walls = false) const;
+  // The free cell of `region` well inside it (as above) nearest `from`, the
+  // first in row order among equally near ones; none when no cell is.
+  std::optional<CellIndex> nearest_well_inside(const GridMap& g, const RoomRegion& region, CellIndex from,
+                                               double margin_m, bool through_walls) const;
 };
 
 RoomSegmentation segment_rooms(const GridMap& map, const RoomSegConfig& cfg);

@@ -113,11 +113,12 @@ TaskSummaryReply builtin_task_summary(const TaskSummaryRequest& r) {
   for (size_t i = 0; i < r.images.size() && i < 4; ++i) {
     if (r.images[i].empty()) continue;
     std::vector<std::string> labels;
-    const auto blobs = find_colour_blobs(r.images[i], kSummaryMinPixels);
+    const auto blobs = find_colour_blobs(r.images[i]);
     std::vector<ColourBlob> open_doors;
-    for (const auto& b : find_colour_blobs(r.images[i]))
+    for (const auto& b : blobs)
       if (b.name == "open door") open_doors.push_back(b);
     for (const auto& b : blobs) {
+      if (b.pixels < kSummaryMinPixels) continue;
       const std::string l = b.cls ? class_label(b.cls->name) : b.name;
       if (l == "door handle" || std::find(labels.begin(), labels.end(), l) != labels.end()) continue;
       if (b.cls && !open_doors.empty() && beyond_open_door(r.images[i], b.box, open_doors)) continue;

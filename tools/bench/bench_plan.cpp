@@ -53,6 +53,24 @@ std::vector<uint64_t> parse_seed_list(const std::string& text) {
   return out;
 }
 
+GeneratedBuildings parse_generated(const std::string& token) {
+  const auto second = token.find(':', 4);
+  GeneratedBuildings g;
+  g.kind = token.substr(4, second == std::string::npos ? std::string::npos : second - 4);
+  if (!sim::parse_world_kind(g.kind))
+    throw std::runtime_error(fmt::format("{}: unknown building kind '{}' (home, hospital, ruins)", token, g.kind));
+  g.numbers = parse_seed_list(second == std::string::npos ? "1" : token.substr(second + 1));
+  return g;
+}
+
+void write_generated(const std::string& kind, uint64_t number, const std::string& path) {
+  const auto k = sim::parse_world_kind(kind);
+  if (!k) throw std::runtime_error(fmt::format("unknown building kind '{}' (home, hospital, ruins)", kind));
+  std::string why;
+  if (!sim::write_scenario_file(sim::generate_scenario(*k, number), path, &why))
+    throw std::runtime_error(fmt::format("{}: {}", path, why));
+}
+
 std::vector<BenchScenario> expand_scenarios(const std::vector<std::string>& tokens, const std::string& out_dir) {
   std::vector<BenchScenario> out;
   std::set<std::string> labels;
@@ -65,20 +83,14 @@ std::vector<BenchScenario> expand_scenarios(const std::vector<std::string>& toke
   };
   for (const auto& tok : tokens) {
     if (tok.rfind("gen:", 0) == 0) {
-      const auto second = tok.find(':', 4);
-      const std::string kind_name = tok.substr(4, second == std::string::npos ? std::string::npos : second - 4);
-      const auto kind = sim::parse_world_kind(kind_name);
-      if (!kind) throw std::runtime_error(fmt::format("{}: unknown building kind '{}' (home, hospital, ruins)", tok, kind_name));
-      const auto seeds = parse_seed_list(second == std::string::npos ? "1" : tok.substr(second + 1));
+      const GeneratedBuildings gen = parse_generated(tok);
       const fs::path dir = fs::path(out_dir) / "scenarios";
       fs::create_directories(dir);
-      for (uint64_t seed : seeds) {
-        const sim::Scenario sc = sim::generate_scenario(*kind, seed);
-        const std::string label = fmt::format("{}_{}", kind_name, seed);
+      for (uint64_t seed : gen.numbers) {
+        const std::string label = fmt::format("{}_{}", gen.kind, seed);
         const std::string path = (dir / (label + ".yaml")).string();
-        std::string why;
-        if (!sim::write_scenario_file(sc, path, &why)) throw std::runtime_error(fmt::format("{}: {}", path, why));
-        add({label, path, "gen:" + kind_name});
+        write_generated(gen.kind, seed, path);
+        add({label, path, "gen:" + gen.kind});
       }
       continue;
     }

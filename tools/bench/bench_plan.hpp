@@ -23,6 +23,17 @@ struct TrialSpec {
 
 // "1-10", "3", "1-3,7": ascending order of writing; throws std::invalid_argument.
 std::vector<uint64_t> parse_seed_list(const std::string& text);
+// "gen:KIND" or "gen:KIND:SEEDS" (as parse_seed_list; 1 when none): the
+// kind's name and the building numbers. Throws std::runtime_error naming an
+// unknown kind.
+struct GeneratedBuildings {
+  std::string kind;
+  std::vector<uint64_t> numbers;
+};
+GeneratedBuildings parse_generated(const std::string& token);
+// Building `number` of the kind named (home, hospital, ruins) written to
+// `path`; throws std::runtime_error.
+void write_generated(const std::string& kind, uint64_t number, const std::string& path);
 // Splits "a,b|c" at ',' and '|'.
 std::vector<std::string> split_tokens(const std::string& text);
 // Resolves names and files, generates gen:KIND:A-B into out_dir/scenarios.

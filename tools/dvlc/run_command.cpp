@@ -5,8 +5,7 @@
 #include <memory>
 
 #include "tools/dvlc/commands.hpp"
-#include "sim_hal/world/scenario_writer.hpp"
-#include "sim_hal/world/world_generator.hpp"
+#include "tools/bench/bench_plan.hpp"
 #include "tools/runner/mission_runner.hpp"
 
 namespace dvlc::tools {
@@ -40,21 +39,16 @@ void print_outcome(const Report& r, const std::string& out) {
 // file that was run, next to its report); the path of that file.
 std::string generated_scenario(const std::string& spec, const std::string& out_dir) {
   const auto second = spec.find(':', 4);
-  const std::string kind_name = spec.substr(4, second == std::string::npos ? std::string::npos : second - 4);
-  const auto kind = sim::parse_world_kind(kind_name);
-  if (!kind) throw std::runtime_error(fmt::format("{}: unknown building kind '{}' (home, hospital, ruins)", spec, kind_name));
-  uint64_t n = 1;
   if (second != std::string::npos) {
     const std::string num = spec.substr(second + 1);
     if (num.empty() || num.find_first_not_of("0123456789") != std::string::npos)
-      throw std::runtime_error(fmt::format("{}: one building number expected after the kind (gen:{}:7)", spec, kind_name));
-    n = std::stoull(num);
+      throw std::runtime_error(fmt::format("{}: one building number expected after the kind (gen:{}:7)", spec,
+                                           spec.substr(4, second - 4)));
   }
+  const GeneratedBuildings gen = parse_generated(spec);
   std::filesystem::create_directories(out_dir);
   const std::string path = (std::filesystem::path(out_dir) / "scenario.yaml").string();
-  std::string why;
-  if (!sim::write_scenario_file(sim::generate_scenario(*kind, n), path, &why))
-    throw std::runtime_error(fmt::format("{}: {}", path, why));
+  write_generated(gen.kind, gen.numbers.front(), path);
   return path;
 }
 
