@@ -39,16 +39,33 @@ void dt_1d(const double* f, int n, double* out, std::vector<int>& v, std::vector
 
 }  // namespace
 
+// The column pass on a binary grid is the squared distance to the nearest
+// feature in the same column (the lower envelope of parabolas over 0 / kInf
+// samples, exactly): one sweep down and one up, row by row. The row pass
+// needs the envelope (dt_1d).
 std::vector<double> squared_distance_transform(const std::vector<uint8_t>& feature, int w, int h) {
   std::vector<double> g(static_cast<size_t>(w) * h);
-  std::vector<double> col(h), colout(h), row(w), rowout(w);
+  constexpr int kNone = std::numeric_limits<int>::max() / 2;  // no feature in the column so far
+  std::vector<int> down(static_cast<size_t>(w) * h), run(w, kNone);
+  for (int y = 0; y < h; ++y) {
+    const uint8_t* f = feature.data() + static_cast<size_t>(y) * w;
+    int* d = down.data() + static_cast<size_t>(y) * w;
+    for (int x = 0; x < w; ++x) d[x] = run[x] = f[x] ? 0 : std::min(kNone, run[x] + 1);
+  }
+  std::fill(run.begin(), run.end(), kNone);
+  for (int y = h - 1; y >= 0; --y) {
+    const uint8_t* f = feature.data() + static_cast<size_t>(y) * w;
+    const int* d = down.data() + static_cast<size_t>(y) * w;
+    double* out = g.data() + static_cast<size_t>(y) * w;
+    for (int x = 0; x < w; ++x) {
+      run[x] = f[x] ? 0 : std::min(kNone, run[x] + 1);
+      const int n = std::min(d[x], run[x]);
+      out[x] = n >= kNone ? kInf : double(n) * n;
+    }
+  }
+  std::vector<double> row(w), rowout(w);
   std::vector<int> v;
   std::vector<double> z;
-  for (int x = 0; x < w; ++x) {
-    for (int y = 0; y < h; ++y) col[y] = feature[static_cast<size_t>(y) * w + x] ? 0.0 : kInf;
-    dt_1d(col.data(), h, colout.data(), v, z);
-    for (int y = 0; y < h; ++y) g[static_cast<size_t>(y) * w + x] = colout[y];
-  }
   for (int y = 0; y < h; ++y) {
     std::copy(g.begin() + static_cast<size_t>(y) * w, g.begin() + static_cast<size_t>(y + 1) * w, row.begin());
     dt_1d(row.data(), w, rowout.data(), v, z);
@@ -96,23 +113,69 @@ void DistanceField::build_window(const GridMap& map, CellIndex lo, int w, int h,
   d_.assign(static_cast<size_t>(w_) * h_, kFar);
   any_obstacle_ = false;
   if (empty()) return;
-  std::vector<uint8_t> occ(d_.size()), fre(d_.size());
+  std::vector<uint8_t> occ(d_.size());
   for (int y = 0; y < h_; ++y)
     for (int x = 0; x < w_; ++x) {
       const Cell c = map.at({x0_ + x, y0_ + y});
       const bool o = c == Cell::Occupied || (unknown_is_occupied && c == Cell::Unknown);
       occ[static_cast<size_t>(y) * w_ + x] = o;
-      fre[static_cast<size_t>(y) * w_ + x] = !o;
       any_obstacle_ = any_obstacle_ || o;
     }
   if (!any_obstacle_) return;
   const auto to_occ = squared_distance_transform(occ, w_, h_);
-  const auto to_free = squared_distance_transform(fre, w_, h_);
-  for (size_t i = 0; i < d_.size(); ++i) {
-    if (occ[i])
-      d_[i] = to_free[i] >= 0.5 * kInf ? -kFar : -std::sqrt(to_free[i]) * res_;
-    else
-      d_[i] = std::sqrt(to_occ[i]) * res_;
+  for (size_t i = 0; i < d_.size(); ++i)
+    if (!occ[i]) d_[i] = std::sqrt(to_occ[i]) * res_;
+  fill_depths(occ);
+}
+
+// Inside obstacles: minus the distance to the nearest non-occupied cell. A
+// cell with a non-occupied 4-neighbour is one cell deep (the smallest
+// distance there is); the few others (thick obstacles) are searched ring by
+// ring, or, when there are many, all get the transform of the free cells.
+// Every way gives the exact squared distance, so the same values.
+void DistanceField::fill_depths(const std::vector<uint8_t>& occ) {
+  constexpr size_t kMaxSearched = 256;
+  std::vector<int> deep;
+  for (int y = 0; y < h_; ++y)
+    for (int x = 0; x < w_; ++x) {
+      const size_t i = static_cast<size_t>(y) * w_ + x;
+      if (!occ[i]) continue;
+      const bool edge = (x > 0 && !occ[i - 1]) || (x + 1 < w_ && !occ[i + 1]) || (y > 0 && !occ[i - w_]) ||
+                        (y + 1 < h_ && !occ[i + w_]);
+      if (edge)
+        d_[i] = -res_;  // -sqrt(1) * res_
+      else
+        deep.push_back(static_cast<int>(i));
+    }
+  if (deep.empty()) return;
+  const auto depth = [&](size_t i, double d2) { d_[i] = d2 >= 0.5 * kInf ? -kFar : -std::sqrt(d2) * res_; };
+  if (deep.size() > kMaxSearched) {
+    std::vector<uint8_t> fre(occ.size());
+    for (size_t i = 0; i < occ.size(); ++i) fre[i] = !occ[i];
+    const auto to_free = squared_distance_transform(fre, w_, h_);
+    for (int i : deep) depth(static_cast<size_t>(i), to_free[static_cast<size_t>(i)]);
+    return;
+  }
+  for (int i : deep) {
+    const int cx = i % w_, cy = i / w_;
+    long best = -1;
+    // Ring r holds the cells at Chebyshev distance r, none nearer than r.
+    for (int r = 1;; ++r) {
+      if (best >= 0 && long(r) * r >= best) break;
+      if (cx - r < 0 && cy - r < 0 && cx + r >= w_ && cy + r >= h_) break;
+      for (int dy = -r; dy <= r; ++dy) {
+        const int y = cy + dy;
+        if (y < 0 || y >= h_) continue;
+        const int step = (dy == -r || dy == r) ? 1 : 2 * r;
+        for (int dx = -r; dx <= r; dx += step) {
+          const int x = cx + dx;
+          if (x < 0 || x >= w_ || occ[static_cast<size_t>(y) * w_ + x]) continue;
+          const long d2 = long(dx) * dx + long(dy) * dy;
+          if (best < 0 || d2 < best) best = d2;
+        }
+      }
+    }
+    depth(static_cast<size_t>(i), best < 0 ? kInf : double(best));
   }
 }
 

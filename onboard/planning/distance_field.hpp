@@ -42,6 +42,8 @@ class DistanceField {
   hal::Vec2 first_centre() const { return {ox_ + 0.5 * res_, oy_ + 0.5 * res_}; }
 
  private:
+  void fill_depths(const std::vector<uint8_t>& occ);
+
   int x0_ = 0, y0_ = 0, w_ = 0, h_ = 0;
   double res_ = 0.1, ox_ = 0, oy_ = 0;  // ox_, oy_: world corner of field cell (0,0)
   bool any_obstacle_ = false;
