@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "onboard/agent/assist_job.hpp"
 
@@ -223,9 +224,9 @@ std::shared_ptr<Agent::Snapshot> Agent::snapshot(const std::vector<size_t>& came
   for (size_t k : cameras) {
     if (k >= hal_.cameras.size()) continue;
     auto img = hal_.cameras[k]->latest();
-    snap->images.push_back(img ? *img : hal::Image{});
-    snap->cameras.push_back(hal_.cameras[k]->info());
     if (img && stamp.count() < 0) stamp = img->stamp;
+    snap->images.push_back(img ? std::move(*img) : hal::Image{});
+    snap->cameras.push_back(hal_.cameras[k]->info());
   }
   if (stamp.count() < 0) stamp = hal_.clock->now();
   snap->pose = pose_at(stamp);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include "hal/object_vocabulary.hpp"
 #include "onboard/agent/agent.hpp"
@@ -71,19 +72,19 @@ void Agent::perception_tick() {
   last_perception_s_ = t;
 
   VerificationRequest v{cfg_.self.id, mission_, history_.entries(), snap->images};
-  submit(make_request(cfg_.self.id, v), Pending{PromptType::Verification, "verify", -1, snap});
+  submit(make_request(cfg_.self.id, std::move(v)), Pending{PromptType::Verification, "verify", -1, snap});
   // The blocked-door check, one request per camera (B, B1..B3).
   for (size_t k = 0; k < snap->images.size(); ++k) {
     if (snap->images[k].empty()) continue;
     BlockedDoorRequest b{cfg_.self.id, cfg_.team, static_cast<int>(k), snap->images[k]};
-    submit(make_request(cfg_.self.id, b), Pending{PromptType::BlockedDoor, "door", static_cast<int>(k), snap});
+    submit(make_request(cfg_.self.id, std::move(b)), Pending{PromptType::BlockedDoor, "door", static_cast<int>(k), snap});
   }
   if (t - last_summary_s_ >= cfg_.summary_period_s && !in_flight("summary")) {
     last_summary_s_ = t;
     // The scene description d_{i,t}: what this panorama shows, so no history
     // (a history line would put every found target into every room).
     TaskSummaryRequest s{cfg_.self.id, mission_, {}, snap->images};
-    submit(make_request(cfg_.self.id, s), Pending{PromptType::TaskSummary, "summary", -1, snap});
+    submit(make_request(cfg_.self.id, std::move(s)), Pending{PromptType::TaskSummary, "summary", -1, snap});
   }
 }
 
@@ -98,7 +99,7 @@ void Agent::on_verification(const Pending& p, const Json& reply) {
   // The object, then the task it serves (whether it is to be operated on).
   GroundingRequest g{{r.value->object, mission_}, cam, p.snap->images[cam]};
   Pending q{PromptType::Grounding, "ground", cam, p.snap, r.value->object};
-  submit(make_request(cfg_.self.id, g), q);
+  submit(make_request(cfg_.self.id, std::move(g)), q);
 }
 
 void Agent::on_grounding(const Pending& p, const Json& reply) {

@@ -1,6 +1,7 @@
 #include "onboard/reasoning/contracts.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace dvlc::onboard {
 
@@ -103,7 +104,7 @@ ReasonerRequest make_follower_request(const AllocationRequest& r, bool manipulat
 }
 
 // The two contract fields always; the context fields only when non-empty.
-ReasonerRequest make_request(int robot, const ExplorationRequest& r) {
+ReasonerRequest make_request(int robot, ExplorationRequest r) {
   auto q = base(PromptType::ExplorationSelection, robot);
   q.user["candidate_ids"] = r.candidate_ids;
   q.user["teammate_ids"] = r.teammate_ids;
@@ -119,44 +120,45 @@ ReasonerRequest make_request(int robot, const ExplorationRequest& r) {
     for (const auto& [id, room] : r.candidate_rooms) a.push_back({{"id", id}, {"room_id", room}});
     q.user["candidate_rooms"] = std::move(a);
   }
-  if (!r.minimap.empty()) q.images.push_back(r.minimap);
+  if (!r.minimap.empty()) q.images.push_back(std::move(r.minimap));
   return q;
 }
 
-ReasonerRequest make_request(int robot, const GroundingRequest& r) {
+ReasonerRequest make_request(int robot, GroundingRequest r) {
   auto q = base(PromptType::Grounding, robot);
   q.camera = r.camera;
   q.user["object_need"] = r.object_need;
-  if (!r.image.empty()) q.images.push_back(r.image);
+  if (!r.image.empty()) q.images.push_back(std::move(r.image));
   return q;
 }
 
-ReasonerRequest make_request(int robot, const VerificationRequest& r) {
+ReasonerRequest make_request(int robot, VerificationRequest r) {
   auto q = base(PromptType::Verification, robot);
   q.user["my_id"] = r.my_id;
   q.user["overall_task"] = r.overall_task;
   q.user["key_action_history"] = history_to_json(r.key_action_history);
-  q.images = r.images;
+  q.images = std::move(r.images);
   return q;
 }
 
-ReasonerRequest make_request(int robot, const BlockedDoorRequest& r) {
+ReasonerRequest make_request(int robot, BlockedDoorRequest r) {
   auto q = base(PromptType::BlockedDoor, robot);
   q.camera = r.camera;
   q.user["my_id"] = r.my_id;
   q.user["swarm_situations"] = swarm_json(r.swarm);
-  if (!r.image.empty()) q.images.push_back(r.image);
+  if (!r.image.empty()) q.images.push_back(std::move(r.image));
   return q;
 }
 
 constexpr size_t kMaxSummaryImages = 4;
 
-ReasonerRequest make_request(int robot, const TaskSummaryRequest& r) {
+ReasonerRequest make_request(int robot, TaskSummaryRequest r) {
   auto q = base(PromptType::TaskSummary, robot);
   q.user["my_id"] = r.my_id;
   q.user["overall_task"] = r.overall_task;
   q.user["key_action_history"] = history_to_json(r.key_action_history);
-  for (size_t i = 0; i < r.images.size() && i < kMaxSummaryImages; ++i) q.images.push_back(r.images[i]);
+  if (r.images.size() > kMaxSummaryImages) r.images.resize(kMaxSummaryImages);
+  q.images = std::move(r.images);
   return q;
 }
 

@@ -139,11 +139,13 @@ ReasonerRequest make_request(int robot, const RoomClassificationRequest& r);
 ReasonerRequest make_request(int robot, const PlaceSelectionRequest& r);
 ReasonerRequest make_leader_request(const AllocationRequest& r);
 ReasonerRequest make_follower_request(const AllocationRequest& r, bool manipulator);
-ReasonerRequest make_request(int robot, const ExplorationRequest& r);
-ReasonerRequest make_request(int robot, const GroundingRequest& r);
-ReasonerRequest make_request(int robot, const VerificationRequest& r);
-ReasonerRequest make_request(int robot, const BlockedDoorRequest& r);
-ReasonerRequest make_request(int robot, const TaskSummaryRequest& r);
+// The requests with images take them by value: pass an rvalue and the images
+// are moved into the ReasonerRequest instead of copied.
+ReasonerRequest make_request(int robot, ExplorationRequest r);
+ReasonerRequest make_request(int robot, GroundingRequest r);
+ReasonerRequest make_request(int robot, VerificationRequest r);
+ReasonerRequest make_request(int robot, BlockedDoorRequest r);
+ReasonerRequest make_request(int robot, TaskSummaryRequest r);
 ReasonerRequest make_request(int robot, const TerminationRequest& r);
 
 Json to_json(const RobotDescription& d);
