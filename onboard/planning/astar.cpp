@@ -24,31 +24,37 @@ struct Node {
   }
 };
 
-// A 4-ary heap with std::priority_queue<Node>'s top (the node no other is
-// ordered after). Node's order is total (f, then h, then index; equal keys
-// are the same node), so nodes come off in the same sequence whatever the
-// heap's shape: the same search as with std::priority_queue, in fewer
-// cache lines per pop.
-class NodeHeap {
+// The open list: a 4-ary min-heap with one entry per open node (pos: a
+// node's slot in the heap, -1 when it is not in it), so an improved node
+// moves up in place (decrease-key) instead of being pushed again. Node's
+// order is total (f, then h, then index; equal keys are the same node), so
+// the nodes come off in the same sequence as from std::priority_queue<Node>
+// with a push per improvement and the stale entries skipped: the same
+// search, on a smaller heap.
+class OpenHeap {
  public:
+  explicit OpenHeap(std::vector<int32_t>& pos) : pos_(pos) {}
   bool empty() const { return v_.empty(); }
-  const Node& top() const { return v_.front(); }
-  void push(const Node& n) {
-    v_.push_back(n);
-    size_t i = v_.size() - 1;
+  // Inserts n, or lowers the key of n.idx when it is open (a key never rises).
+  void push_or_decrease(const Node& n) {
+    const int32_t p = pos_[n.idx];
+    size_t i = p >= 0 ? static_cast<size_t>(p) : v_.size();
+    if (p < 0) v_.push_back(n);
     while (i > 0) {
-      const size_t p = (i - 1) / 4;
-      if (!(v_[p] < n)) break;
-      v_[i] = v_[p];
-      i = p;
+      const size_t up = (i - 1) / 4;
+      if (!(v_[up] < n)) break;
+      place(i, v_[up]);
+      i = up;
     }
-    v_[i] = n;
+    place(i, n);
   }
-  void pop() {
+  Node pop() {
+    const Node top = v_.front();
+    pos_[top.idx] = -1;
     const Node last = v_.back();
     v_.pop_back();
     const size_t n = v_.size();
-    if (n == 0) return;
+    if (n == 0) return top;
     size_t i = 0;
     for (;;) {
       const size_t c = 4 * i + 1;
@@ -58,14 +64,20 @@ class NodeHeap {
       for (size_t k = c + 1; k < end; ++k)
         if (v_[best] < v_[k]) best = k;
       if (!(last < v_[best])) break;
-      v_[i] = v_[best];
+      place(i, v_[best]);
       i = best;
     }
-    v_[i] = last;
+    place(i, last);
+    return top;
   }
 
  private:
+  void place(size_t i, const Node& n) {
+    v_[i] = n;
+    pos_[n.idx] = static_cast<int32_t>(i);
+  }
   std::vector<Node> v_;
+  std::vector<int32_t>& pos_;
 };
 
 double octile(int dx, int dy) {
@@ -158,17 +170,16 @@ std::optional<GridPath> Astar::plan(const GridMap& map, hal::Vec2 from, hal::Vec
   const double res = map.resolution();
   const auto heur = [&](int x, int y) { return res * octile(goal->x - x, goal->y - y); };
 
-  NodeHeap open;
+  heap_pos_.assign(n, -1);
+  OpenHeap open(heap_pos_);
   const size_t s = map.index(*start), t = map.index(*goal);
   g[s] = 0;
-  open.push({heur(start->x, start->y), heur(start->x, start->y), static_cast<uint32_t>(s)});
+  open.push_or_decrease({heur(start->x, start->y), heur(start->x, start->y), static_cast<uint32_t>(s)});
   static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   bool found = false;
   while (!open.empty()) {
-    const Node cur = open.top();
-    open.pop();
-    if (closed[cur.idx]) continue;
+    const Node cur = open.pop();
     closed[cur.idx] = 1;
     if (cur.idx == t) {
       found = true;
@@ -193,7 +204,7 @@ std::optional<GridPath> Astar::plan(const GridMap& map, hal::Vec2 from, hal::Vec
         g[ni] = ng;
         parent[ni] = static_cast<int32_t>(cur.idx);
         const double hn = heur(nx, ny);
-        open.push({ng + hn, hn, static_cast<uint32_t>(ni)});
+        open.push_or_decrease({ng + hn, hn, static_cast<uint32_t>(ni)});
       }
     }
   }

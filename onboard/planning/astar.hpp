@@ -40,6 +40,7 @@ class Astar {
   std::vector<double> g_;          // search scratch, reused
   std::vector<int32_t> parent_;
   std::vector<uint8_t> closed_;
+  std::vector<int32_t> heap_pos_;  // open list slots
 };
 
 // Cell classes of an inflated grid (row-major, like GridMap::cells()).
