@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "onboard/agent/agent.hpp"
 #include "onboard/agent/assist_job.hpp"
@@ -312,7 +313,7 @@ void Agent::choose_target(std::vector<Candidate> cands) {
             c.position.x, c.position.y, sc.teammate ? " teammate's" : "", c.semantic ? " semantic" : "", sc.geodesic,
             sc.unknown_fraction, sc.crowding, sc.semantic, sc.cost);
     }
-  submit(make_request(cfg_.self.id, req), Pending{PromptType::ExplorationSelection, "explore"});
+  submit(make_request(cfg_.self.id, std::move(req)), Pending{PromptType::ExplorationSelection, "explore"});
   // The model takes its time: meanwhile the body heads for the geometric
   // choice instead of standing still (no goal is claimed and no step is
   // counted; the reply's choice replaces it).
