@@ -30,6 +30,13 @@
 namespace dvlc::onboard {
 
 namespace {
+// floor() for coordinates in key units (well inside int range), without a
+// library call.
+inline int fast_floor(double v) {
+  const int i = static_cast<int>(v);
+  return i - (v < i ? 1 : 0);
+}
+
 // An OcTree whose leaves are reached from cached inner nodes. Updates are
 // lazy as with updateNode(..., lazy_eval = true): inner nodes are not
 // refreshed and nothing is ever pruned, so a cached node stays valid and a
@@ -39,6 +46,17 @@ class BandOcTree : public octomap::OcTree {
   static constexpr int kBlockDepth = 13;  // a cached node spans 8 x 8 x 8 voxels
 
   explicit BandOcTree(double res) : octomap::OcTree(res) {}
+
+  // OctoMap's coordToKeyChecked, inline: its arithmetic (fast_floor is
+  // floor inside int range; scan endpoints lie within max_range of the pose).
+  bool key_checked(const octomap::point3d& p, octomap::OcTreeKey& k) const {
+    for (unsigned i = 0; i < 3; ++i) {
+      const int scaled = fast_floor(resolution_factor * p(i)) + static_cast<int>(tree_max_val);
+      if (scaled < 0 || static_cast<unsigned>(scaled) >= 2 * tree_max_val) return false;
+      k[i] = static_cast<octomap::key_type>(scaled);
+    }
+    return true;
+  }
 
   // The node at depth `to` on the path of `k`, from `node` at depth `from`
   // (nullptr: the root), created with log-odds 0 where missing.
@@ -58,13 +76,6 @@ class BandOcTree : public octomap::OcTree {
     return node;
   }
 };
-
-// floor() for coordinates in key units (well inside int range), without a
-// library call.
-inline int fast_floor(double v) {
-  const int i = static_cast<int>(v);
-  return i - (v < i ? 1 : 0);
-}
 
 constexpr int kMaxLevels = 62;               // band voxels per column (bits of a mask)
 constexpr uint64_t kEndBelow = uint64_t{1} << 62;  // endpoint marks outside the band
@@ -223,14 +234,17 @@ struct OccupancyMapper::Impl {
     }
     const int end_lvl = fast_floor(bz) + lvl_of_key;
     const int W = grid.width(), H = grid.height();
-    double s_in = 0;
+    // The level where the ray enters a column is the one where it left the
+    // previous column (the same s, so the same z): floored once.
+    int lvl_in = fast_floor(az) + lvl_of_key;
     const int max_steps = std::abs(ex - kx) + std::abs(ey - ky) + 1;
     for (int step = 0; step <= max_steps; ++step) {
       const bool last = (kx == ex && ky == ey) || step == max_steps;
       const double s_out = last ? 1.0 : std::min(1.0, std::min(tmx, tmy));
-      const double z0 = az + dz * s_in, z1 = az + dz * s_out;
-      int l0 = fast_floor(std::min(z0, z1)) + lvl_of_key;
-      int l1 = fast_floor(std::max(z0, z1)) + lvl_of_key;
+      const int lvl_out = fast_floor(az + dz * s_out) + lvl_of_key;
+      // floor(min(z0, z1)) = min(floor(z0), floor(z1)): floor is monotone.
+      int l0 = std::min(lvl_in, lvl_out);
+      int l1 = std::max(lvl_in, lvl_out);
       const int cx = kx + cx_of_key, cy = ky + cy_of_key;
       if (l1 >= 0 && l0 < nz && cx >= 0 && cy >= 0 && cx < W && cy < H) {
         l0 = std::max(l0, 0);
@@ -247,7 +261,7 @@ struct OccupancyMapper::Impl {
         }
       }
       if (last || s_out >= 1.0) break;
-      s_in = s_out;
+      lvl_in = lvl_out;
       if (tmx < tmy) {
         kx += sx;
         tmx += tdx;
@@ -309,7 +323,7 @@ void OccupancyMapper::insert_scan(const hal::LidarScan& scan, const hal::Pose& p
     const double wz = pose.z + f * q.z;
     const octomap::point3d end(static_cast<float>(wx), static_cast<float>(wy), static_cast<float>(wz));
     octomap::OcTreeKey ek;
-    if (!m.tree.coordToKeyChecked(end, ek)) continue;
+    if (!m.tree.key_checked(end, ek)) continue;
     if (m.seen_end(ek)) continue;
 
     if (hit && !m.mark(ek, true) && m.cfg.map_outside_band) {
