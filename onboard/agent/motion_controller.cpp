@@ -47,17 +47,17 @@ std::optional<double> MotionController::route_length(const GridMap& map, hal::Ve
 bool MotionController::replan(const GridMap& map, const hal::Pose& pose) {
   ++stats_.plans;
   auto path = astar_.plan(map, {pose.x, pose.y}, *goal_);
-  double radius = cfg_.astar.inflation_radius;
-  if ((!path || path->points.empty()) && tight_cfg_.inflation_radius < radius) {
+  const Astar* planner = &astar_;
+  if ((!path || path->points.empty()) && tight_cfg_.inflation_radius < cfg_.astar.inflation_radius) {
     path = astar_tight_.plan(map, {pose.x, pose.y}, *goal_);
-    radius = tight_cfg_.inflation_radius;
+    planner = &astar_tight_;
     if (path && !path->points.empty()) ++stats_.tight_plans;
   }
   if (!path || path->points.empty()) {
     ++stats_.plan_failures;
     return false;
   }
-  local_->set_path(shortcut_path(map, path->points, radius));
+  local_->set_path(planner->shortcut(map, path->points));  // shortcut_path at the planner's radius
   return true;
 }
 

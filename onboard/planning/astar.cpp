@@ -263,6 +263,17 @@ std::vector<hal::Vec2> shortcut_path(const GridMap& map, const std::vector<hal::
   if (path.size() <= 2) return path;
   std::vector<uint8_t> grid;
   inflate_grid(map, radius, true, grid);
+  return shortcut_path(map, grid, path);
+}
+
+std::vector<hal::Vec2> Astar::shortcut(const GridMap& map, const std::vector<hal::Vec2>& path) const {
+  if (cfg_.unknown_is_free && inflated_.size() == map.cells().size()) return shortcut_path(map, inflated_, path);
+  return shortcut_path(map, path, cfg_.inflation_radius);
+}
+
+std::vector<hal::Vec2> shortcut_path(const GridMap& map, const std::vector<uint8_t>& grid,
+                                     const std::vector<hal::Vec2>& path) {
+  if (path.size() <= 2) return path;
   std::vector<hal::Vec2> out{path.front()};
   size_t anchor = 0;
   while (anchor + 1 < path.size()) {

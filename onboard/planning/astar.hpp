@@ -32,6 +32,10 @@ class Astar {
   // reachable cell within 1 m of it, if there is one.
   std::optional<GridPath> plan(const GridMap& map, hal::Vec2 from, hal::Vec2 to);
   size_t last_expansions() const { return expansions_; }
+  // shortcut_path(map, path, inflation_radius) for a path on the map of the
+  // last plan(): on the grid that plan() inflated when it is the same one
+  // (unknown_is_free), instead of inflating the map again.
+  std::vector<hal::Vec2> shortcut(const GridMap& map, const std::vector<hal::Vec2>& path) const;
 
  private:
   AstarConfig cfg_;
@@ -57,5 +61,8 @@ bool segment_clear(const GridMap& map, const std::vector<uint8_t>& grid, hal::Ve
 // Removes intermediate points that are in line of sight of each other on the
 // inflated grid.
 std::vector<hal::Vec2> shortcut_path(const GridMap& map, const std::vector<hal::Vec2>& path, double radius);
+// The same on a grid inflate_grid made with unknown_is_free.
+std::vector<hal::Vec2> shortcut_path(const GridMap& map, const std::vector<uint8_t>& inflated,
+                                     const std::vector<hal::Vec2>& path);
 
 }  // namespace dvlc::onboard

@@ -73,7 +73,7 @@ std::vector<hal::Vec2> DroneTrajectoryPlanner::initial_control_points(const Grid
   if (!clear && local.size() >= 2) {
     if (const auto detour = local_astar_.plan(map, p, local.back())) {
       ++stats_.local_detours;
-      local = shortcut_path(map, detour->points, cfg_.radius + 0.15);
+      local = local_astar_.shortcut(map, detour->points);  // at its inflation radius, cfg_.radius + 0.15
     }
   }
   PathTracker ref;

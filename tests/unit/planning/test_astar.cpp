@@ -271,6 +271,39 @@ TEST(Astar, ShortcutKeepsClearance) {
   for (size_t i = 1; i < s.size(); ++i) EXPECT_TRUE(segment_clear(m, g, s[i - 1], s[i]));
 }
 
+// Astar::shortcut reuses the grid its last plan() inflated: after a plan on
+// another map (here a wall gone and one added), the shortcut must be that of
+// the new map, as shortcut_path computes it from scratch.
+static bool same_points(const std::vector<hal::Vec2>& a, const std::vector<hal::Vec2>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i].x != b[i].x || a[i].y != b[i].y) return false;
+  return true;
+}
+
+TEST(Astar, ShortcutOnThePlannedGridEqualsShortcutPath) {
+  std::vector<std::string> rows(30, std::string(40, '.'));
+  for (int r = 8; r < 30; ++r) rows[r][20] = '#';
+  const GridMap first = make_map(rows, 0.1);
+  for (int r = 8; r < 30; ++r) rows[r][20] = '.';
+  for (int r = 0; r < 22; ++r) rows[r][12] = '#';
+  for (int c = 25; c < 40; ++c) rows[14][c] = '?';
+  const GridMap second = make_map(rows, 0.1);
+  for (const bool unknown_free : {true, false}) {
+    AstarConfig cfg;
+    cfg.unknown_is_free = unknown_free;
+    Astar a(cfg);
+    const auto p1 = a.plan(first, centre(first, 2, 2), centre(first, 37, 2));
+    ASSERT_TRUE(p1);
+    EXPECT_TRUE(same_points(a.shortcut(first, p1->points), shortcut_path(first, p1->points, cfg.inflation_radius)));
+    const auto p2 = a.plan(second, centre(second, 2, 2), centre(second, 37, 27));
+    ASSERT_TRUE(p2);
+    const auto expect = shortcut_path(second, p2->points, cfg.inflation_radius);
+    EXPECT_TRUE(same_points(a.shortcut(second, p2->points), expect));
+    EXPECT_FALSE(same_points(shortcut_path(first, p2->points, cfg.inflation_radius), expect));  // a stale grid differs
+  }
+}
+
 TEST(DistanceField, MatchesBruteForce) {
   const GridMap m = make_map({
       "..........",
