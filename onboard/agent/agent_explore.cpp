@@ -313,6 +313,7 @@ void Agent::choose_target(std::vector<Candidate> cands) {
             c.position.x, c.position.y, sc.teammate ? " teammate's" : "", c.semantic ? " semantic" : "", sc.geodesic,
             sc.unknown_fraction, sc.crowding, sc.semantic, sc.cost);
     }
+  trace(cfg_.self.id, now_s(), "explore ask %s", goal_ ? "ahead" : "now");
   submit(make_request(cfg_.self.id, std::move(req)), Pending{PromptType::ExplorationSelection, "explore"});
   // The model takes its time: meanwhile the body heads for the geometric
   // choice instead of standing still (no goal is claimed and no step is
@@ -322,6 +323,10 @@ void Agent::choose_target(std::vector<Candidate> cands) {
 }
 
 void Agent::on_exploration(const Json& reply) {
+  trace(cfg_.self.id, now_s(), "explore reply%s", job_                         ? " (in a job: dropped)"
+                                                  : goal_ && lookahead_asked_ ? " (kept for arrival)"
+                                                  : goal_                     ? " (has a goal: dropped)"
+                                                                              : "");
   if (job_) return;
   if (goal_) {
     if (lookahead_asked_) lookahead_reply_ = reply;  // taken on arrival
@@ -340,7 +345,10 @@ void Agent::on_exploration(const Json& reply) {
   for (const auto& c : offered_)
     if (c.id == r.value->explore_area_id) chosen = &c;
   if (!chosen) return;
-  if (!chosen->semantic && expected_coverage(mapper_->grid(), chosen->position, kCoverageRadius) < 1.0) return;
+  if (!chosen->semantic && expected_coverage(mapper_->grid(), chosen->position, kCoverageRadius) < 1.0) {
+    trace(cfg_.self.id, now_s(), "explore reply: %d seen meanwhile, asked again", chosen->id);
+    return;
+  }
   if (conflicts(chosen->position)) {
     // A teammate is headed there: take the nearest sufficiently separated
     // alternative, or wait for the next map update.

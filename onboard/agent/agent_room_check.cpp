@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "onboard/agent/agent.hpp"
 #include "onboard/agent/scene_objects.hpp"
@@ -52,7 +53,7 @@ void Agent::room_check_scene(const Pending& p, const std::string& statement) {
   const auto here = mapper_->grid().to_cell(room_check_->at.x, room_check_->at.y);
   AreaObservation a = observe_area(classified_rooms_, classified_rooms_.label_at(mapper_->grid(), here),
                                    own_view(statement), room_check_->at);
-  a.id = "0";
+  a.id = std::to_string(0);  // not = "0": GCC 12 warns falsely there (-Wrestrict, PR 105329)
   room_check_->req.areas = {a};
   room_check_->asked = true;
   trace(cfg_.self.id, now_s(), "room check: asked about region %d (%zu objects)", classified_rooms_.label_at(mapper_->grid(), here),

@@ -19,7 +19,7 @@ struct RunArgs {
   std::string fault;  // NAME[:ARG] (issue 9)
 };
 
-void print_outcome(const Report& r, const std::string& out) {
+void print_outcome(const Report& r, const std::string& out, bool pictures) {
   fmt::print("{}: {} in {} sim s, steps {} (total {}), wall {} s ({}x real time)\n", r["scenario"].get<std::string>(),
              r["success"].get<bool>() ? "SUCCESS" : "FAILED",
              r["completion_time_s"].is_null() ? "-" : r["completion_time_s"].dump(), r["steps"].dump(),
@@ -31,8 +31,10 @@ void print_outcome(const Report& r, const std::string& out) {
   for (const auto& f : r["doors_opened"])
     fmt::print("  door {} opened (robot {}, {} s)\n", f["door"].get<std::string>(), f["by"].get<int>(), f["time_s"].dump());
   if (!r["failure_stage"].is_null()) fmt::print("  failure stage: {}\n", r["failure_stage"].get<std::string>());
-  if (!out.empty())
+  if (!out.empty() && pictures)
     fmt::print("  report: {0}/report.json, {0}/report.md; pictures: {0}/tracks.png, {0}/animation.gif, {0}/minimaps/\n", out);
+  else if (!out.empty())
+    fmt::print("  report: {0}/report.json, {0}/report.md (no pictures: --no-pictures)\n", out);
 }
 
 // "gen:KIND:N": building N of that kind, written to OUT/scenario.yaml (the
@@ -69,7 +71,7 @@ int execute(const RunArgs& a) {
   try {
     if (opt.scenario.rfind("gen:", 0) == 0) opt.scenario = generated_scenario(opt.scenario, opt.out_dir);
     const Report r = run_mission(opt);
-    print_outcome(r, opt.out_dir);
+    print_outcome(r, opt.out_dir, opt.pictures);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "dvlc run: " << e.what() << "\n";

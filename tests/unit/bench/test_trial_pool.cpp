@@ -19,8 +19,12 @@ TEST(TrialPool, CrashAndTimeoutAreRecordedNotHung) {
                                          {home, 1, "greedy", (dir / "b").string()}};
   PoolOptions opt;
   opt.jobs = 2;
-  opt.trial_timeout_s = 1.0;
+  // Long enough for the missing file's crash to be seen on a loaded machine
+  // (CI's fresh clone: start-up alone took over a second), short against
+  // the home mission on one thread (over 6 s of wall time).
+  opt.trial_timeout_s = 3.0;
   opt.base.pictures = false;
+  opt.base.threads = 1;
   size_t last_done = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const auto out = run_trials(trials, opt, [&](const PoolProgress& p) { last_done = p.done; });
