@@ -83,25 +83,28 @@ TEST(DistanceFieldExact, RandomMapsAndWindowsMatchBruteForce) {
   }
 }
 
-TEST(DistanceFieldExact, AllOccupiedWindowIsMinusFar) {
+namespace {
+// An n x n map, occupied in columns x < occupied_cols, free beyond.
+GridMap occupied_left(int n, int occupied_cols) {
   GridSpec spec;
   spec.resolution = 0.1;
-  spec.width = spec.height = 8;
+  spec.width = spec.height = n;
   GridMap m(spec);
-  for (int y = 0; y < 8; ++y)
-    for (int x = 0; x < 8; ++x) m.set({x, y}, Cell::Occupied);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) m.set({x, y}, x < occupied_cols ? Cell::Occupied : Cell::Free);
+  return m;
+}
+}  // namespace
+
+TEST(DistanceFieldExact, AllOccupiedWindowIsMinusFar) {
+  GridMap m = occupied_left(8, 8);
   expect_window(m, {0, 0}, 8, 8, false);
   m.set({0, 0}, Cell::Free);  // one free corner: every cell's depth counts from it
   expect_window(m, {0, 0}, 8, 8, false);
 }
 
 TEST(DistanceFieldExact, ManyDeepCellsMatchBruteForce) {
-  GridSpec spec;
-  spec.resolution = 0.1;
-  spec.width = spec.height = 30;
-  GridMap m(spec);
-  for (int y = 0; y < 30; ++y)
-    for (int x = 0; x < 30; ++x) m.set({x, y}, x < 26 ? Cell::Occupied : Cell::Free);
+  GridMap m = occupied_left(30, 26);
   m.set({3, 20}, Cell::Free);
   expect_window(m, {0, 0}, 30, 30, false);
   expect_window(m, {0, 0}, 24, 30, false);  // no free cell in the window
