@@ -22,7 +22,15 @@ namespace dvlc::onboard {
 namespace {
 constexpr double kBlacklistS = 90.0;
 constexpr double kRepeatedBlacklistS = 600.0;
-constexpr double kLookaheadM = 2.0;  // the next target is asked for this far from the current one
+// The next target is asked for this far from the current one. Tried
+// (2026-12-14): as far as the robot goes in the measured reply time plus
+// 0.5 s (2-6 m): generated hospitals 1-20 72.3 s against 74.5 s, but homes
+// 142.3 s against 114.9 s and ruins 136.6 s against 124.0 s (decided on a
+// map the last metres still change). Nor did it help to head for the
+// geometric choice on arrival while the answer is awaited, or to take the
+// geometric choice when the answer's candidate was seen meanwhile instead
+// of asking again (hospitals 132.2 s).
+constexpr double kLookaheadM = 2.0;
 constexpr double kCoverageRadius = 4.0;
 constexpr double kRoomCheckMarginM = 0.8;  // a room is checked from this far inside it
 constexpr double kOpenedDoorCueDepthM = 2.0;  // the cue beyond an opened door

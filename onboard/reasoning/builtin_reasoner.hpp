@@ -64,7 +64,11 @@ struct CandidateScore {
 // of 2026-12-14, generated homes 1-20): 75 % success and 140.9 s mean
 // against 80 % and 94.8 s; and after that session's room fixes, homes
 // 95 % / 191.3 s against 100 % / 114.9 s, hospitals 95 % / 70.6 s against
-// 95 % / 74.5 s. Kept at 120 px.
+// 95 % / 74.5 s. Kept at 120 px. Also tried (2026-12-14): a term for the
+// white pixels a robot at the square would see (rays out to 40 px, stopped
+// by black ones) at 300 px weight, greedy's coverage read off the picture:
+// generated 1-20, homes 95 % / 154.6 s, hospitals 95 % / 103.3 s, ruins
+// 95 % / 135.3 s, all worse than without it.
 constexpr double kUnknownWeight = 120.0;
 constexpr int kUnknownRingPx = minimap::kCandidateHalfSize + 18;
 std::vector<CandidateScore> score_candidates(const ExplorationRequest& r);
