@@ -306,7 +306,7 @@ void Agent::handle(const Envelope& e) {
         } else if constexpr (std::is_same_v<T, GoalMsg>) {
           mate.goal = m.active ? std::optional<hal::Vec2>(m.goal) : std::nullopt;
         } else if constexpr (std::is_same_v<T, SceneMsg>) {
-          scenes_.push_back({m.position, m.description});
+          scenes_.push_back({m.position, m.description, m.photo_bearings});
           if (scenes_.size() > 200) scenes_.erase(scenes_.begin());
         } else if constexpr (std::is_same_v<T, DiscoveryMsg>) {
           if (m.target.empty()) {

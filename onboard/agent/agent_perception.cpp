@@ -30,6 +30,11 @@ constexpr double kAboveFurnitureZ = 1.25;  // m, world
 // A report is corrected by a LiDAR fix from at most this share of its range,
 // when that moves it by more than this.
 constexpr double kRefineRangeRatio = 0.6, kRefineMinShiftM = 0.3;
+// A found object's place is on the object (its LiDAR face, in its own
+// occupied cells, which are in no room): its room is the nearest within this.
+constexpr double kObjectRoomRadiusM = 0.5;
+// A photo is of the region its nearest metre shows (room_segmentation's region_ahead).
+constexpr double kPhotoNearM = 1.0;
 
 double dist(hal::Vec2 a, hal::Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
@@ -114,6 +119,12 @@ void Agent::on_grounding(const Pending& p, const Json& reply) {
   // off; a drone's view of an extinguisher right below it, grounded on the
   // wall 1 m away), or a sliver past a door jamb (box 3 x 25 px, grounded on
   // the jamb 2.9 m from it). Grounded from a later, whole view instead.
+  // Tried and not kept: going at once to look again from where the whole
+  // object would show (1.5 m off it; far enough for its height to fit when
+  // cut at the top or bottom). On generated buildings 1-20, seed 1: dvlc
+  // hospitals 74.7 -> 73.4 s but one more bad grounding (a stretcher placed
+  // on its door jamb from the new view), ruins 126.8 -> 131.1 s, homes 114.2
+  // -> 113.7 s; greedy ruins 133.3 -> 140.1 s.
   const auto& box = r.value->box;
   if (const PartialView part = partial_view(box, img.width, img.height); part != PartialView::None) {
     trace(cfg_.self.id, now_s(), "ground %s: box [%d %d %d %d] %s, waiting for a whole view", p.object.c_str(),
@@ -128,6 +139,11 @@ void Agent::on_grounding(const Pending& p, const Json& reply) {
         p.object.c_str(), r.value->box.x_min, r.value->box.y_min, r.value->box.x_max, r.value->box.y_max, p.camera,
         p.snap->pose.x, p.snap->pose.y, g.ok ? "" : "FAILED", g.position.x, g.position.y, g.range, g.points,
         g.height_prior ? " (from its typical height)" : g.ray_fallback ? " (ray through the map)" : "");
+  if (g.peeks_past_edge && !g.ok) {
+    trace(cfg_.self.id, now_s(), "ground %s: peeks past the edge of what the map ray met, waiting for a clearer view",
+          p.object.c_str());
+    return;
+  }
   if (!g.ok || !cfg_.geofence.contains(g.position)) {
     emit(AgentEventKind::Fallback, "bad_grounding: " + p.object);
     return;
@@ -228,7 +244,9 @@ void Agent::on_blocked_door(const Pending& p, const Json& reply) {
   if (!g.ok || g.ray_fallback)
     g = ground_box(r.value->box, p.snap->cameras[p.camera], p.snap->pose, p.snap->scan, mount, mapper_->grid(),
                    cfg_.grounding, sweep);
-  if (!g.ok || !cfg_.geofence.contains(g.position)) {
+  // A door is as large as what its box shows: the map ray's hit stands even
+  // beside an edge.
+  if (!(g.ok || g.peeks_past_edge) || !cfg_.geofence.contains(g.position)) {
     emit(AgentEventKind::Fallback, "bad_grounding: door");
     return;
   }
@@ -287,9 +305,11 @@ void Agent::on_summary(const Pending& p, const Json& reply) {
   if (!r.ok()) return;
   const hal::Vec2 at{p.snap->pose.x, p.snap->pose.y};
   trace(cfg_.self.id, now_s(), "scene at (%.1f, %.1f): %s", at.x, at.y, r.value->statement.c_str());
-  scenes_.push_back({at, r.value->statement});
+  std::vector<double> bearings;  // photo k's camera axis
+  for (const auto& cam : p.snap->cameras) bearings.push_back(p.snap->pose.yaw + cam.yaw_offset);
+  scenes_.push_back({at, r.value->statement, bearings});
   if (scenes_.size() > 200) scenes_.erase(scenes_.begin());
-  link_.publish(SceneMsg{at, r.value->statement, mentioned_objects(r.value->statement)});
+  link_.publish(SceneMsg{at, r.value->statement, mentioned_objects(r.value->statement), std::move(bearings)});
   room_check_scene(p, r.value->statement);
 }
 
@@ -314,7 +334,8 @@ AreaObservation Agent::observe_area(const RoomSegmentation& seg, int room, const
   for (const auto& o : mentioned_objects(text)) add(o, text_at);
   if (room >= 0)
     for (const auto& f : history_.found())
-      if (!f.is_room && seg.label_at(g, g.to_cell(f.position.x, f.position.y)) == room) add(f.target, f.position);
+      if (!f.is_room && seg.label_near(g, g.to_cell(f.position.x, f.position.y), kObjectRoomRadiusM) == room)
+        add(f.target, f.position);
   return a;
 }
 
@@ -332,7 +353,17 @@ void Agent::rooms_tick() {
   room_types_.clear();
   RoomClassificationRequest req;
   for (const auto& r : seg.rooms) {
-    AreaObservation a = observe_area(seg, r.id, r.description, r.centroid);
+    // A description made at a doorway shows two rooms: the photos that look
+    // into another region tell nothing about this one (seen: a garage,
+    // described from its door, holding the bed and wardrobe of the bedroom
+    // behind, was no garage for 600 s).
+    std::vector<int> elsewhere;
+    for (size_t k = 0; k < r.description_bearings.size(); ++k) {
+      const int ahead = seg.region_ahead(mapper_->grid(), r.description_at, r.description_bearings[k], kPhotoNearM);
+      if (ahead >= 0 && ahead != r.id) elsewhere.push_back(static_cast<int>(k));
+    }
+    const std::string text = elsewhere.empty() ? r.description : without_photos(r.description, elsewhere);
+    AreaObservation a = observe_area(seg, r.id, text, r.centroid);
     if (!a.objects.empty()) req.areas.push_back(std::move(a));
   }
   if (req.areas.empty()) return;

@@ -193,7 +193,9 @@ void Agent::on_pick_grounding(const Pending& p, const Json& reply) {
   sweep.scan_pose = p.snap->scan_pose;
   auto g = ground_box(r.value->box, cam, p.snap->pose, p.snap->scan, mount, mapper_->grid(), cfg_.grounding, sweep);
   const hal::Vec2 c{p.snap->pose.x, p.snap->pose.y};
-  if (!g.ok) return finish_pick(false);
+  // Up close the map ray's hit stands even beside an edge (the job has a
+  // position already; a LiDAR fix, below, is kept over it).
+  if (!(g.ok || g.peeks_past_edge)) return finish_pick(false);
   // The height from the box's centre row at the grounded range.
   const double fx = (cam.width / 2.0) / std::tan(cam.hfov / 2.0);
   const double vc = 0.5 * (r.value->box.y_min + r.value->box.y_max);

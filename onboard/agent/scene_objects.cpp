@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
+#include <string_view>
 
 #include "hal/object_vocabulary.hpp"
 #include "onboard/reasoning/room_rules.hpp"
@@ -51,6 +53,21 @@ std::vector<std::string> mentioned_objects(const std::string& text) {
 // what they show: a view through a door shows the next room (seen: a
 // bedroom checked as the bathroom, its bathtub seen through the door; the
 // bathroom checked as a bedroom, its wardrobe counted twice).
+std::string without_photos(const std::string& statement, const std::vector<int>& drop) {
+  std::string out;
+  for (const auto& sentence : observed_sentences(statement)) {
+    const auto t = tokenize(sentence);
+    const bool dropped = t.size() >= 2 && t[0] == "photo" && !t[1].empty() &&
+                         std::all_of(t[1].begin(), t[1].end(), [](unsigned char c) { return std::isdigit(c); }) &&
+                         std::find(drop.begin(), drop.end(), std::atoi(t[1].c_str())) != drop.end();
+    if (dropped) continue;
+    std::string_view s = sentence;
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+    out += (out.empty() ? "" : " ") + std::string(s);
+  }
+  return out;
+}
+
 std::string own_view(const std::string& statement) {
   std::vector<std::string> all, doorless;
   int telling = 0, telling_anywhere = 0, doorless_photos = 0;

@@ -19,4 +19,9 @@ std::vector<std::string> mentioned_objects(const std::string& text);
 // the next room). As a statement of class labels ("Seen: bed, lamp.").
 std::string own_view(const std::string& statement);
 
+// The sentences of a statement that say what is seen (observed_sentences),
+// without those about the photos listed in `drop`: a sentence that starts
+// "Photo <i>" (any case) is photo i's.
+std::string without_photos(const std::string& statement, const std::vector<int>& drop);
+
 }  // namespace dvlc::onboard

@@ -278,6 +278,8 @@ void attach_descriptions(const GridMap& map, RoomSegmentation& seg, const std::v
       best[static_cast<size_t>(l)] = dist;
       inside_found[static_cast<size_t>(l)] = true;
       seg.rooms[static_cast<size_t>(l)].description = pd.description;
+      seg.rooms[static_cast<size_t>(l)].description_at = pd.position;
+      seg.rooms[static_cast<size_t>(l)].description_bearings = pd.photo_bearings;
     }
   }
   // A description that lies in no room (made in a doorway or a corridor) goes
@@ -296,8 +298,39 @@ void attach_descriptions(const GridMap& map, RoomSegmentation& seg, const std::v
     if (nearest < seg.rooms.size() && nearest_dist < best[nearest]) {
       best[nearest] = nearest_dist;
       seg.rooms[nearest].description = pd.description;
+      seg.rooms[nearest].description_at = pd.position;
+      seg.rooms[nearest].description_bearings = pd.photo_bearings;
     }
   }
+}
+
+int RoomSegmentation::region_ahead(const GridMap& g, hal::Vec2 from, double bearing, double reach_m) const {
+  const double step = 0.5 * g.resolution();
+  const double dx = std::cos(bearing), dy = std::sin(bearing);
+  CellIndex last = g.to_cell(from.x, from.y);
+  for (double t = step; t <= reach_m; t += step) {
+    const CellIndex c = g.to_cell(from.x + t * dx, from.y + t * dy);
+    if (!g.in_bounds(c) || g.at(c) == Cell::Occupied) break;
+    last = c;
+  }
+  return label_at(g, last);
+}
+
+int RoomSegmentation::label_near(const GridMap& g, CellIndex c, double radius_m) const {
+  if (const int own = label_at(g, c); own >= 0) return own;
+  const int r = static_cast<int>(std::floor(radius_m / g.resolution()));
+  int best = -1;
+  long best_d2 = static_cast<long>(r) * r + 1;
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
+      const long d2 = static_cast<long>(dx) * dx + static_cast<long>(dy) * dy;
+      if (d2 >= best_d2) continue;
+      const int l = label_at(g, {c.x + dx, c.y + dy});
+      if (l < 0) continue;
+      best = l;
+      best_d2 = d2;
+    }
+  return best;
 }
 
 bool RoomSegmentation::well_inside(const GridMap& g, CellIndex c, int room, double margin_m, bool through_walls) const {

@@ -29,6 +29,8 @@ struct RoomRegion {
   hal::Vec2 centroid;  // world
   double area_m2 = 0;
   std::string description;  // nearest scene description, "" if none
+  hal::Vec2 description_at;  // where that description was made
+  std::vector<double> description_bearings;  // its photos' camera axes (world, rad), by photo index
   std::string area_type;    // classification (Unknown until classified)
 };
 
@@ -36,6 +38,16 @@ struct RoomSegmentation {
   std::vector<RoomRegion> rooms;
   std::vector<int> labels;  // per grid cell: room id, or -1
   int label_at(const GridMap& g, CellIndex c) const { return g.in_bounds(c) ? labels[g.index(c)] : -1; }
+  // The label at c or, where c is in no room (an object's own cells, a
+  // wall), the label of the nearest labelled cell within radius_m (ties: the
+  // first in row order of the nearest ring); -1 when there is none.
+  int label_near(const GridMap& g, CellIndex c, double radius_m) const;
+  // The region a camera at `from` looks into along `bearing`: the label of
+  // the last cell short of the first occupied one, within reach_m (the
+  // near part of a photo tells whose it is: from a doorway, the room behind
+  // or the room ahead). -1 for an unlabelled cell there (a doorway, the
+  // unknown).
+  int region_ahead(const GridMap& g, hal::Vec2 from, double bearing, double reach_m) const;
   // True when cell c is in room `room` and no free cell of another label lies
   // in sight (no occupied cell between) within margin_m of it: a robot there
   // has entered the room, it is not standing in a doorway that the region
@@ -56,6 +68,7 @@ RoomSegmentation segment_rooms(const GridMap& map, const RoomSegConfig& cfg);
 struct PlacedDescription {
   hal::Vec2 position;
   std::string description;
+  std::vector<double> photo_bearings;  // camera axis of each photo (world, rad), by index; may be empty
 };
 void attach_descriptions(const GridMap& map, RoomSegmentation& seg, const std::vector<PlacedDescription>& d);
 

@@ -33,6 +33,43 @@ constexpr int kSliverAspect = 4;  // this many times as tall is a sliver past an
 
 double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
+// The map ray's hit, tested for an obstacle edge beside the box. From the
+// box's centre bearing outward to each side, rays at a quarter of a cell's
+// angle apart (at the hit's range) follow the surface the centre ray met for
+// as long as each range stays within kSurfaceJumpM of the last. The box
+// peeks past an edge when that surface ends within kEdgeCells of one side
+// of the box and still carries on kCarryCells (or the box's own width) past
+// the other. An object the map holds (a chair, a crate) ends on both sides
+// and a wall behind the box carries on past both, so neither counts.
+constexpr double kSurfaceJumpM = 0.5;
+constexpr double kEdgeCells = 1.5, kCarryCells = 3.0;
+
+bool peeks_past_edge(const GridMap& map, hal::Vec2 from, double centre, double left_edge, double right_edge,
+                     double hit_range, double max_range) {
+  const double res = map.spec().resolution;
+  const double step = 0.25 * res / hit_range;
+  const double half = 0.5 * std::abs(wrap_angle(left_edge - right_edge));
+  const double carry = std::max(2 * half, kCarryCells * res / hit_range);
+  const double edge = kEdgeCells * res / hit_range;
+  double extent[2];  // how far past the box's edge the surface carries on, left then right
+  for (int side = 0; side < 2; ++side) {
+    const double dir = side == 0 ? 1.0 : -1.0;  // bearings grow to the left
+    double last = hit_range, a = 0;
+    extent[side] = carry;
+    for (a = step; a <= half + carry; a += step) {
+      const auto h = cast_map_ray(map, from, centre + dir * a, max_range);
+      const double range = h ? std::hypot(h->x - from.x, h->y - from.y) : std::numeric_limits<double>::infinity();
+      if (std::abs(range - last) > kSurfaceJumpM) {
+        extent[side] = std::max(0.0, a - half);
+        break;
+      }
+      last = range;
+    }
+  }
+  const double near = std::min(extent[0], extent[1]), far = std::max(extent[0], extent[1]);
+  return near <= edge && far >= carry;
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   const size_t mid = v.size() / 2;
@@ -313,7 +350,13 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   r.ray_fallback = true;
   r.range = std::min(ray_range, floor_range);
   r.position = {body.x + r.range * std::cos(r.bearing), body.y + r.range * std::sin(r.bearing)};
-  if (hit && ray_range <= floor_range) r.position = *hit;
+  if (hit && ray_range <= floor_range) {
+    r.position = *hit;
+    const double heading = body.yaw + camera.yaw_offset;
+    r.peeks_past_edge = peeks_past_edge(map, {body.x, body.y}, r.bearing,
+                                        heading + pixel_bearing(camera, box.x_min),
+                                        heading + pixel_bearing(camera, box.x_max - 1.0), ray_range, cfg.max_range);
+  }
   // An object of a known typical height seen from above, below the LiDAR's
   // rings (a cup on a counter under a drone: 2 points in its box, and the
   // ray went on to the wall 2 m behind it): its top edge's depression gives
@@ -337,14 +380,17 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   if (top_z && *top_z < camera_z) {
     const double top = pixel_elevation(camera, box.y_min - 0.5);
     if (top < -kMinPriorDepression) {
+      // Peeking past an edge, the ray's range is only a lower bound: the
+      // prior then stands, nearer or farther.
       const double prior_range = (camera_z - *top_z) / std::tan(-top);
-      if (prior_range < r.range) {
+      if (prior_range < r.range || (r.peeks_past_edge && prior_range <= cfg.max_range)) {
         r.range = prior_range;
         r.height_prior = true;
         r.position = {body.x + r.range * std::cos(r.bearing), body.y + r.range * std::sin(r.bearing)};
       }
     }
   }
+  if (r.peeks_past_edge && !r.height_prior) r.ok = false;
   r.z = camera_z + r.range * std::tan(elevation);
   return r;
 }

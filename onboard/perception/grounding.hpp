@@ -33,6 +33,12 @@ struct GroundingResult {
   int points = 0;       // LiDAR points used (the cluster's), or in the box when ray_fallback
   bool ray_fallback = false;
   bool height_prior = false;  // ray_fallback, the range from top_z (see ground_box)
+  // ray_fallback: the map ray met the edge of an obstacle that ends at one
+  // side of the box and carries on well past the other, so what the box
+  // shows peeks past it and stands farther than the ray says (an
+  // extinguisher beside an IV stand, a chair past a door jamb). ok is then
+  // false, unless the class's typical height places it (height_prior).
+  bool peeks_past_edge = false;
 };
 
 // `body` is the robot pose when the image was taken; the camera sits at

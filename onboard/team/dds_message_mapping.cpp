@@ -120,7 +120,9 @@ struct Filler {
   }
   dvlc_team_GoalMsg operator()(const GoalMsg& m) { return {m.active, c_vec(m.goal)}; }
   dvlc_team_SceneMsg operator()(const SceneMsg& m) {
-    return {c_vec(m.position), str(m.description, "description"), strs(m.objects, "objects")};
+    count_ok(m.photo_bearings.size(), "photo_bearings");
+    return {c_vec(m.position), str(m.description, "description"), strs(m.objects, "objects"),
+            c_seq<dds_sequence_double>(const_cast<double*>(m.photo_bearings.data()), m.photo_bearings.size())};
   }
   dvlc_team_DiscoveryMsg operator()(const DiscoveryMsg& m) {
     return {str(m.statement, "statement"), str(m.target, "target"), m.is_room, c_vec(m.position)};
@@ -211,7 +213,10 @@ struct Reader {
   }
   GoalMsg msg(const dvlc_team_GoalMsg& m) { return {c_bool(m.active), vec(m.goal)}; }
   SceneMsg msg(const dvlc_team_SceneMsg& m) {
-    return {vec(m.position), str(m.description, "description"), strs(m.objects, "objects")};
+    std::vector<double> bearings;
+    if (seq_ok(m.photo_bearings, kMaxSequenceItems, "photo_bearings"))
+      bearings.assign(m.photo_bearings._buffer, m.photo_bearings._buffer + m.photo_bearings._length);
+    return {vec(m.position), str(m.description, "description"), strs(m.objects, "objects"), std::move(bearings)};
   }
   DiscoveryMsg msg(const dvlc_team_DiscoveryMsg& m) {
     return {str(m.statement, "statement"), str(m.target, "target"), c_bool(m.is_room), vec(m.position)};

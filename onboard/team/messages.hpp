@@ -58,6 +58,10 @@ struct SceneMsg {  // short scene description at a place (for room labels)
   hal::Vec2 position;
   std::string description;
   std::vector<std::string> objects;  // "name,x,y"
+  // World bearing (rad) of each photo's camera axis, by the description's
+  // photo index ("Photo 0: ..."), so that a teammate can tell which photos
+  // look into which room; empty when not known.
+  std::vector<double> photo_bearings;
 };
 // A task-relevant discovery or action (the key action history).
 struct DiscoveryMsg {

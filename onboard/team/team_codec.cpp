@@ -44,7 +44,9 @@ struct Encoder {
   }
   json operator()(const GoalMsg& m) const { return {{"k", "goal"}, {"a", m.active}, {"g", vec(m.goal)}}; }
   json operator()(const SceneMsg& m) const {
-    return {{"k", "scene"}, {"p", vec(m.position)}, {"d", m.description}, {"o", m.objects}};
+    json j = {{"k", "scene"}, {"p", vec(m.position)}, {"d", m.description}, {"o", m.objects}};
+    if (!m.photo_bearings.empty()) j["b"] = m.photo_bearings;  // absent when unknown (as before the field)
+    return j;
   }
   json operator()(const DiscoveryMsg& m) const {
     return {{"k", "found"}, {"s", m.statement}, {"t", m.target}, {"r", m.is_room}, {"p", vec(m.position)}};
@@ -97,7 +99,8 @@ TeamMessage decode_json(const json& j) {
   }
   if (k == "goal") return GoalMsg{j.at("a").get<bool>(), vec_from(j.at("g"))};
   if (k == "scene")
-    return SceneMsg{vec_from(j.at("p")), j.at("d").get<std::string>(), j.at("o").get<std::vector<std::string>>()};
+    return SceneMsg{vec_from(j.at("p")), j.at("d").get<std::string>(), j.at("o").get<std::vector<std::string>>(),
+                    j.value("b", std::vector<double>{})};
   if (k == "found")
     return DiscoveryMsg{j.at("s").get<std::string>(), j.at("t").get<std::string>(), j.at("r").get<bool>(),
                         vec_from(j.at("p"))};

@@ -129,7 +129,9 @@ void stop_and_check(int sig, SmallTeam& t, const tools::LaunchPlan::Robot& r, pi
     if (l["sim_s"].get<double>() < (*stopped)["sim_s"].get<double>()) continue;
     const bool at_rest = l["v"].get<double>() == 0.0 && l["omega"].get<double>() == 0.0;
     if (!still && at_rest) still = &l;
-    if (still) EXPECT_TRUE(at_rest) << "the body moved again after stopping: " << l.dump();
+    if (still) {
+      EXPECT_TRUE(at_rest) << "the body moved again after stopping: " << l.dump();
+    }
   }
   ASSERT_NE(still, nullptr) << "the body never stopped; last: " << tr.back().dump();
   EXPECT_LE((*still)["sim_s"].get<double>() - (*stopped)["sim_s"].get<double>(), 1.0) << still->dump();

@@ -63,3 +63,25 @@ TEST(SceneObjects, OwnViewOfARoomCheck) {
   EXPECT_EQ(count(c, "toilet"), 1u);
   EXPECT_EQ(count(c, "sink"), 1u);
 }
+
+// A panorama from a garage's doorway (gen home_17): photos 0 and 1 show the
+// car, photo 3 looks back into the bedroom. Without photo 3 the statement
+// names only what the garage holds; nothing else is touched.
+TEST(SceneObjects, WithoutPhotosLeavesOutTheListedPhotos) {
+  const std::string doorway =
+      "Still to do: clock, garage. Photo 0: car, open door. Photo 1: car, open door. Photo 2: open door. "
+      "Photo 3: bed, open door, wardrobe, lamp.";
+  const std::string garage = without_photos(doorway, {3});
+  EXPECT_EQ(garage, "Photo 0: car, open door. Photo 1: car, open door. Photo 2: open door.");
+  const auto g = mentioned_objects(garage);
+  EXPECT_EQ(count(g, "car"), 2u);
+  EXPECT_EQ(count(g, "bed"), 0u);
+  EXPECT_EQ(count(g, "wardrobe"), 0u);
+  const auto both = mentioned_objects(without_photos(doorway, {}));
+  EXPECT_EQ(count(both, "bed"), 1u) << "nothing listed, nothing left out";
+  const auto bedroom = mentioned_objects(without_photos(doorway, {0, 1}));
+  EXPECT_EQ(count(bedroom, "car"), 0u);
+  EXPECT_EQ(count(bedroom, "wardrobe"), 1u);
+  // Photo 10 is not photo 1; a sentence that only mentions a photo stays.
+  EXPECT_EQ(without_photos("Photo 10: sink. The photo 1 view is dark.", {1}), "Photo 10: sink. The photo 1 view is dark.");
+}

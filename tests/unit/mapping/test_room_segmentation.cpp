@@ -37,6 +37,55 @@ TEST(RoomSegmentation, TwoRoomsJoinedByADoorAreTwoRegions) {
   EXPECT_LE(l.max_x, g.to_cell(5.1, 0).x);  // does not spill through the door
 }
 
+// A found object's place lies on the object, in cells the map holds as
+// occupied, which no region labels: its room is the nearest labelled cell's,
+// on its own side of the wall; nothing beyond the radius.
+TEST(RoomSegmentation, LabelNearGivesTheRoomBesideAnOccupiedCell) {
+  GridMap g = make_grid(12, 8);
+  closed_room(g, 1, 1, 5, 5);
+  closed_room(g, 5, 1, 10, 5);
+  door_v(g, 5, 2.5, 3.5);
+  for (int x = 42; x <= 44; ++x)
+    for (int y = 30; y <= 32; ++y) g.set({x, y}, Cell::Occupied);  // a crate at (4.3, 3.1), 0.6 m from the wall
+  const RoomSegmentation seg = segment_rooms(g, RoomSegConfig{});
+  const int left = seg.label_at(g, g.to_cell(3, 3)), right = seg.label_at(g, g.to_cell(7.5, 3));
+  ASSERT_GE(left, 0);
+  ASSERT_NE(left, right);
+  const CellIndex crate = g.to_cell(4.35, 3.15);
+  EXPECT_EQ(seg.label_at(g, crate), -1);
+  EXPECT_EQ(seg.label_near(g, crate, 0.5), left);
+  EXPECT_EQ(seg.label_near(g, g.to_cell(3, 3), 0.5), left) << "a labelled cell is its own";
+  // On the shared wall, nearer the left room's side than the right's.
+  const CellIndex wall = g.to_cell(4.95, 1.55);
+  EXPECT_EQ(seg.label_at(g, wall), -1);
+  EXPECT_EQ(seg.label_near(g, wall, 0.5), left);
+  EXPECT_EQ(seg.label_near(g, g.to_cell(5.15, 1.55), 0.5), right);
+  // Outside the building, farther than the radius from any room.
+  EXPECT_EQ(seg.label_near(g, g.to_cell(11.5, 7.5), 0.5), -1);
+}
+
+// From a doorway a panorama shows both rooms: each photo belongs to the
+// region its first metre lies in; along the wall it meets the wall at once
+// and is the doorway's own (no region).
+TEST(RoomSegmentation, RegionAheadOfAPhotoFromADoorway) {
+  GridMap g = make_grid(12, 8);
+  closed_room(g, 1, 1, 5, 5);
+  closed_room(g, 5, 1, 10, 5);
+  door_v(g, 5, 2.5, 3.5);
+  const RoomSegmentation seg = segment_rooms(g, RoomSegConfig{});
+  const int left = seg.label_at(g, g.to_cell(3, 3)), right = seg.label_at(g, g.to_cell(7.5, 3));
+  ASSERT_NE(left, right);
+  constexpr double kPi = 3.14159265358979323846;
+  const hal::Vec2 door{5.0, 3.0};
+  EXPECT_EQ(seg.region_ahead(g, door, 0.0, 1.0), right);
+  EXPECT_EQ(seg.region_ahead(g, door, kPi, 1.0), left);
+  EXPECT_EQ(seg.region_ahead(g, {3.0, 3.0}, kPi / 2, 1.0), left) << "inside a room every photo is its own";
+  // Facing a wall 0.3 m away: the cell before it, in the room.
+  EXPECT_EQ(seg.region_ahead(g, {3.0, 4.6}, kPi / 2, 1.0), left);
+  // Short reach from the door's middle: still the doorway's cells.
+  EXPECT_EQ(seg.region_ahead(g, door, 0.0, 0.05), seg.label_at(g, g.to_cell(door.x, door.y)));
+}
+
 TEST(RoomSegmentation, WellInsideOnlyAwayFromTheDoorway) {
   GridMap g = make_grid(12, 8);
   closed_room(g, 1, 1, 5, 5);

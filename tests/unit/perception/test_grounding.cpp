@@ -488,6 +488,44 @@ TEST(Grounding, AWallMountedObjectAboveTheRingsIsPlacedByItsTopEdge) {
   EXPECT_FALSE(lr.height_prior);
 }
 
+// A drone at 1.2 m sees a slice of an extinguisher (top 0.6 m, 3.6 m away)
+// past the corner of a pillar the map holds: the box centre's ray grazes the
+// pillar's corner cell at 1.6 m (seen in gen hospital_20: an extinguisher
+// placed 1.5 m off on the IV stand beside it). The ray's range is then only a
+// lower bound: without a typical height there is no position; with one, the
+// top edge places it. A crate the map holds, the same size in the image as
+// in the world, is where the ray meets it.
+TEST(Grounding, ASlicePastAnObstaclesEdgeIsNotPlacedOnTheEdge) {
+  const hal::Pose body{1.0, 2.75, 1.2, 0.0};
+  const auto cam = camera(0);
+  GridMap pillar = wall_map();
+  for (int x = 26; x <= 29; ++x)
+    for (int y = 0; y <= 27; ++y) pillar.set({x, y}, Cell::Occupied);  // x 2.6-3.0 m, up to y = 2.8 m
+  const BoundingBox slice{157, 169, 163, 195};
+  const auto bare = ground_box(slice, cam, body, hal::LidarScan{}, kLidarHeight, pillar, GroundingConfig{});
+  EXPECT_TRUE(bare.ray_fallback);
+  EXPECT_TRUE(bare.peeks_past_edge);
+  EXPECT_FALSE(bare.ok) << "placed on the pillar at " << bare.position.x << "," << bare.position.y;
+  const auto r = ground_box(slice, cam, body, hal::LidarScan{}, kLidarHeight, pillar, GroundingConfig{}, GroundingHints{0.6});
+  ASSERT_TRUE(r.ok);
+  EXPECT_TRUE(r.height_prior);
+  std::printf("past the edge: (%.3f, %.3f) range %.2f (the ray: 1.6)\n", r.position.x, r.position.y, r.range);
+  EXPECT_LT(dist(r.position, 4.6, 2.75), 0.35) << r.position.x << "," << r.position.y;
+
+  GridMap crate = wall_map();
+  for (int x = 26; x <= 28; ++x)
+    for (int y = 26; y <= 28; ++y) crate.set({x, y}, Cell::Occupied);  // 0.3 m across, x 2.6-2.9
+  const BoundingBox whole{144, 154, 176, 190};  // the crate's 0.3 m at 1.6 m: about 30 px
+  const auto c = ground_box(whole, cam, body, hal::LidarScan{}, kLidarHeight, crate, GroundingConfig{});
+  ASSERT_TRUE(c.ok);
+  EXPECT_FALSE(c.peeks_past_edge);
+  EXPECT_LT(dist(c.position, 2.6, 2.75), 0.1) << c.position.x << "," << c.position.y;
+  // On a wall, nothing ends beside the box.
+  const auto w = ground_box(slice, cam, body, hal::LidarScan{}, kLidarHeight, wall_map(), GroundingConfig{});
+  ASSERT_TRUE(w.ok);
+  EXPECT_FALSE(w.peeks_past_edge);
+}
+
 TEST(Grounding, NeitherLidarNorMapGivesNotOk) {
   const hal::Pose body{1.0, 2.0, 0.0, 0.35};
   const auto cam = camera(0);

@@ -38,7 +38,7 @@ std::vector<TeamMessage> every_kind() {
   v.push_back(md);
   v.push_back(CandidatesMsg{{{{1.0, 2.0}, false, ""}, {{4.5, 6.0}, true, "closed door"}}});
   v.push_back(GoalMsg{true, {9.25, 3.5}});
-  v.push_back(SceneMsg{{2.0, 2.0}, "a garage with a workbench", {"clock,3.2,4.1", "car,2.0,2.5"}});
+  v.push_back(SceneMsg{{2.0, 2.0}, "a garage with a workbench", {"clock,3.2,4.1", "car,2.0,2.5"}, {0.25, 1.8207963, -2.9}});
   v.push_back(DiscoveryMsg{"found the clock on the garage wall", "clock", false, {3.2, 4.1}});
   v.push_back(AssistRequestMsg{42, "closed door", {8.0, 6.7}, {8.6, 6.7}, "open_door", -1});
   v.push_back(AssistAcceptMsg{42, 1});

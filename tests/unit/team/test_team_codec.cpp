@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "onboard/team/team_codec.hpp"
 #include "onboard/team/team_link.hpp"
 
@@ -45,6 +47,16 @@ TEST(TeamCodec, EveryKindRoundTrips) {
 
   auto f = std::get<DiscoveryMsg>(round_trip(DiscoveryMsg{"found clock at (3.1, 4.0)", "clock", false, {3.1, 4.0}}));
   EXPECT_EQ(f.target, "clock");
+  // A scene's photo bearings go along exactly; without them the encoding is
+  // as it was before the field (no "b"), so older peers' bytes are unchanged.
+  const SceneMsg scene{{2, 3}, "Photo 0: car.", {"car"}, {0.1, 1.6707963267948966, -3.0415926}};
+  auto sc = std::get<SceneMsg>(round_trip(scene));
+  EXPECT_EQ(sc.photo_bearings, scene.photo_bearings);
+  EXPECT_EQ(sc.description, scene.description);
+  const auto plain = encode_message(SceneMsg{{2, 3}, "Photo 0: car.", {"car"}, {}});
+  EXPECT_FALSE(nlohmann::json::from_cbor(plain).contains("b"));
+  EXPECT_TRUE(nlohmann::json::from_cbor(encode_message(scene)).contains("b"));
+  EXPECT_TRUE(std::get<SceneMsg>(round_trip(SceneMsg{{2, 3}, "x", {}, {}})).photo_bearings.empty());
   auto c = std::get<CandidatesMsg>(round_trip(CandidatesMsg{{{{1, 2}, true, "door"}, {{3, 4}, false, ""}}}));
   ASSERT_EQ(c.candidates.size(), 2u);
   EXPECT_TRUE(c.candidates[0].semantic);
