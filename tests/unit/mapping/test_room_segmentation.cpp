@@ -14,11 +14,17 @@ using testing::door_v;
 using testing::fill_world;
 using testing::make_grid;
 
-TEST(RoomSegmentation, TwoRoomsJoinedByADoorAreTwoRegions) {
+// A 4 x 4 m room and a 5 x 4 m room side by side, a 1 m door in the shared wall at x = 5.
+GridMap two_rooms_with_door() {
   GridMap g = make_grid(12, 8);
   closed_room(g, 1, 1, 5, 5);
   closed_room(g, 5, 1, 10, 5);
   door_v(g, 5, 2.5, 3.5);  // a 1 m door in the shared wall
+  return g;
+}
+
+TEST(RoomSegmentation, TwoRoomsJoinedByADoorAreTwoRegions) {
+  GridMap g = two_rooms_with_door();
   const RoomSegmentation seg = segment_rooms(g, RoomSegConfig{});
   ASSERT_EQ(seg.rooms.size(), 2u);
   const int left = seg.label_at(g, g.to_cell(3, 3)), right = seg.label_at(g, g.to_cell(7.5, 3));
@@ -41,10 +47,7 @@ TEST(RoomSegmentation, TwoRoomsJoinedByADoorAreTwoRegions) {
 // occupied, which no region labels: its room is the nearest labelled cell's,
 // on its own side of the wall; nothing beyond the radius.
 TEST(RoomSegmentation, LabelNearGivesTheRoomBesideAnOccupiedCell) {
-  GridMap g = make_grid(12, 8);
-  closed_room(g, 1, 1, 5, 5);
-  closed_room(g, 5, 1, 10, 5);
-  door_v(g, 5, 2.5, 3.5);
+  GridMap g = two_rooms_with_door();
   for (int x = 42; x <= 44; ++x)
     for (int y = 30; y <= 32; ++y) g.set({x, y}, Cell::Occupied);  // a crate at (4.3, 3.1), 0.6 m from the wall
   const RoomSegmentation seg = segment_rooms(g, RoomSegConfig{});
@@ -68,10 +71,7 @@ TEST(RoomSegmentation, LabelNearGivesTheRoomBesideAnOccupiedCell) {
 // region its first metre lies in; along the wall it meets the wall at once
 // and is the doorway's own (no region).
 TEST(RoomSegmentation, RegionAheadOfAPhotoFromADoorway) {
-  GridMap g = make_grid(12, 8);
-  closed_room(g, 1, 1, 5, 5);
-  closed_room(g, 5, 1, 10, 5);
-  door_v(g, 5, 2.5, 3.5);
+  GridMap g = two_rooms_with_door();
   const RoomSegmentation seg = segment_rooms(g, RoomSegConfig{});
   const int left = seg.label_at(g, g.to_cell(3, 3)), right = seg.label_at(g, g.to_cell(7.5, 3));
   ASSERT_NE(left, right);
@@ -87,10 +87,7 @@ TEST(RoomSegmentation, RegionAheadOfAPhotoFromADoorway) {
 }
 
 TEST(RoomSegmentation, WellInsideOnlyAwayFromTheDoorway) {
-  GridMap g = make_grid(12, 8);
-  closed_room(g, 1, 1, 5, 5);
-  closed_room(g, 5, 1, 10, 5);
-  door_v(g, 5, 2.5, 3.5);
+  GridMap g = two_rooms_with_door();
   const RoomSegmentation seg = segment_rooms(g, RoomSegConfig{});
   ASSERT_EQ(seg.rooms.size(), 2u);
   const int left = seg.label_at(g, g.to_cell(3, 3)), right = seg.label_at(g, g.to_cell(7.5, 3));
