@@ -17,8 +17,13 @@ deps:
 	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y --no-install-recommends $$missing; \
 	else echo "make deps: all $(words $(PACKAGES)) packages present"; fi
 
+# The code of RelWithDebInfo (-O2, NDEBUG) without its debug information: each
+# file compiles in about two thirds of the time and the links shrink from
+# 150 MB binaries. For a debugger:
+#   cmake -S . -B build-dbg -DCMAKE_BUILD_TYPE=RelWithDebInfo
 $(BUILD)/CMakeCache.txt:
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" \
+	  -DCMAKE_C_FLAGS_RELEASE="-O2 -DNDEBUG"
 
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j$(JOBS)
