@@ -47,12 +47,6 @@ std::vector<std::string> mentioned_objects(const std::string& text) {
   return out;
 }
 
-// What the check's panorama says the room holds: each object once (one seen
-// by two cameras is one object), and where the views without a door show
-// enough of the room on their own (two objects that tell a room type), only
-// what they show: a view through a door shows the next room (seen: a
-// bedroom checked as the bathroom, its bathtub seen through the door; the
-// bathroom checked as a bedroom, its wardrobe counted twice).
 std::string without_photos(const std::string& statement, const std::vector<int>& drop) {
   std::string out;
   for (const auto& sentence : observed_sentences(statement)) {
@@ -68,6 +62,12 @@ std::string without_photos(const std::string& statement, const std::vector<int>&
   return out;
 }
 
+// What the check's panorama says the room holds: each object once (one seen
+// by two cameras is one object), and where the views without a door show
+// enough of the room on their own (two objects that tell a room type), only
+// what they show: a view through a door shows the next room (seen: a
+// bedroom checked as the bathroom, its bathtub seen through the door; the
+// bathroom checked as a bedroom, its wardrobe counted twice).
 std::string own_view(const std::string& statement) {
   std::vector<std::string> all, doorless;
   int telling = 0, telling_anywhere = 0, doorless_photos = 0;

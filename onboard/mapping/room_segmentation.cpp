@@ -266,6 +266,11 @@ void attach_descriptions(const GridMap& map, RoomSegmentation& seg, const std::v
     const double dy = std::max({lo.y - half - p.y, 0.0, p.y - hi.y - half});
     return std::hypot(dx, dy);
   };
+  auto take = [&](size_t room, const PlacedDescription& pd) {
+    seg.rooms[room].description = pd.description;
+    seg.rooms[room].description_at = pd.position;
+    seg.rooms[room].description_bearings = pd.photo_bearings;
+  };
   std::vector<double> best(seg.rooms.size(), std::numeric_limits<double>::infinity());
   std::vector<bool> inside_found(seg.rooms.size(), false);
   // Descriptions inside a room go to that room (the one nearest its centroid wins).
@@ -277,9 +282,7 @@ void attach_descriptions(const GridMap& map, RoomSegmentation& seg, const std::v
     if (dist < best[static_cast<size_t>(l)]) {
       best[static_cast<size_t>(l)] = dist;
       inside_found[static_cast<size_t>(l)] = true;
-      seg.rooms[static_cast<size_t>(l)].description = pd.description;
-      seg.rooms[static_cast<size_t>(l)].description_at = pd.position;
-      seg.rooms[static_cast<size_t>(l)].description_bearings = pd.photo_bearings;
+      take(static_cast<size_t>(l), pd);
     }
   }
   // A description that lies in no room (made in a doorway or a corridor) goes
@@ -297,9 +300,7 @@ void attach_descriptions(const GridMap& map, RoomSegmentation& seg, const std::v
     }
     if (nearest < seg.rooms.size() && nearest_dist < best[nearest]) {
       best[nearest] = nearest_dist;
-      seg.rooms[nearest].description = pd.description;
-      seg.rooms[nearest].description_at = pd.position;
-      seg.rooms[nearest].description_bearings = pd.photo_bearings;
+      take(nearest, pd);
     }
   }
 }

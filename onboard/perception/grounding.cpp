@@ -54,9 +54,9 @@ bool peeks_past_edge(const GridMap& map, hal::Vec2 from, double centre, double l
   double extent[2];  // how far past the box's edge the surface carries on, left then right
   for (int side = 0; side < 2; ++side) {
     const double dir = side == 0 ? 1.0 : -1.0;  // bearings grow to the left
-    double last = hit_range, a = 0;
+    double last = hit_range;
     extent[side] = carry;
-    for (a = step; a <= half + carry; a += step) {
+    for (double a = step; a <= half + carry; a += step) {
       const auto h = cast_map_ray(map, from, centre + dir * a, max_range);
       const double range = h ? std::hypot(h->x - from.x, h->y - from.y) : std::numeric_limits<double>::infinity();
       if (std::abs(range - last) > kSurfaceJumpM) {
