@@ -15,9 +15,11 @@
 // octree's x-y key grid, the z-levels of each column taken from the ray's
 // height where it enters and leaves that column): the voxels OctoMap's
 // computeRayKeys visits, one bit-mask OR per column instead of one key per
-// voxel. Voxel updates reach the octree's leaves from a cached node eight
-// voxels up (BandOcTree): one short descent instead of OctoMap's two full
-// ones (search, then updateNodeRecurs) per update.
+// voxel. The rays of one LiDAR column (an organised scan's rings: one
+// start, one horizontal direction) share one such traversal, each ray
+// adding its own levels to the columns it crosses. Voxel updates reach the octree's leaves from their cached parent
+// node (BandOcTree): one step down instead of OctoMap's two full descents
+// (search, then updateNodeRecurs) per update.
 #include "onboard/mapping/occupancy_mapper.hpp"
 
 #include <octomap/OcTree.h>
@@ -44,6 +46,7 @@ inline int fast_floor(double v) {
 class BandOcTree : public octomap::OcTree {
  public:
   static constexpr int kBlockDepth = 13;  // a cached node spans 8 x 8 x 8 voxels
+  static constexpr int kPairDepth = 15;   // and one below it 2 x 2 x 2
 
   explicit BandOcTree(double res) : octomap::OcTree(res) {}
 
@@ -121,6 +124,13 @@ struct OccupancyMapper::Impl {
     bny = ((ky_off + g.height - 1) >> 3) - by0 + 1;
     bnz = ((zk0 + nz - 1) >> 3) - bz0 + 1;
     blocks.assign(static_cast<size_t>(bnx) * bny * bnz, nullptr);
+    px0 = kx_off >> 1;
+    py0 = ky_off >> 1;
+    pz0 = zk0 >> 1;
+    pnx = ((kx_off + g.width - 1) >> 1) - px0 + 1;
+    pny = ((ky_off + g.height - 1) >> 1) - py0 + 1;
+    pnz = ((zk0 + nz - 1) >> 1) - pz0 + 1;
+    pairs.assign(static_cast<size_t>(pnx) * pny * pnz, nullptr);
   }
 
   MapperConfig cfg;
@@ -141,6 +151,8 @@ struct OccupancyMapper::Impl {
   int cx_of_key = 0, cy_of_key = 0, lvl_of_key = 0;  // cell = floor(coord / res) + these
   int bx0 = 0, by0 = 0, bz0 = 0, bnx = 0, bny = 0, bnz = 0;
   std::vector<octomap::OcTreeNode*> blocks;
+  int px0 = 0, py0 = 0, pz0 = 0, pnx = 0, pny = 0, pnz = 0;
+  std::vector<octomap::OcTreeNode*> pairs;  // the nodes one above the leaves, found once
   MapperStats stats;
 
   uint64_t all_levels() const { return nz >= 64 ? ~uint64_t{0} : ((uint64_t{1} << nz) - 1); }
@@ -205,13 +217,20 @@ struct OccupancyMapper::Impl {
                               static_cast<octomap::key_type>(zk0 + lvl));
   }
 
-  // The leaf of a band key on the grid, through the block cache.
+  // The leaf of a band key on the grid: one step down from its cached
+  // parent, which is found once from its cached block.
   octomap::OcTreeNode* leaf(const octomap::OcTreeKey& k) {
-    const size_t b = (static_cast<size_t>((k[2] >> 3) - bz0) * bny + static_cast<size_t>((k[1] >> 3) - by0)) * bnx +
-                     static_cast<size_t>((k[0] >> 3) - bx0);
-    octomap::OcTreeNode*& block = blocks[b];
-    if (!block) block = tree.descend(nullptr, k, 0, BandOcTree::kBlockDepth);
-    return tree.descend(block, k, BandOcTree::kBlockDepth, static_cast<int>(tree.getTreeDepth()));
+    const size_t p = (static_cast<size_t>((k[2] >> 1) - pz0) * pny + static_cast<size_t>((k[1] >> 1) - py0)) * pnx +
+                     static_cast<size_t>((k[0] >> 1) - px0);
+    octomap::OcTreeNode*& pair = pairs[p];
+    if (!pair) {
+      const size_t b = (static_cast<size_t>((k[2] >> 3) - bz0) * bny + static_cast<size_t>((k[1] >> 3) - by0)) * bnx +
+                       static_cast<size_t>((k[0] >> 3) - bx0);
+      octomap::OcTreeNode*& block = blocks[b];
+      if (!block) block = tree.descend(nullptr, k, 0, BandOcTree::kBlockDepth);
+      pair = tree.descend(block, k, BandOcTree::kBlockDepth, BandOcTree::kPairDepth);
+    }
+    return tree.descend(pair, k, BandOcTree::kPairDepth, static_cast<int>(tree.getTreeDepth()));
   }
 
   // Free voxels of the segment a -> b (coordinates already divided by the
@@ -262,6 +281,110 @@ struct OccupancyMapper::Impl {
       }
       if (last || s_out >= 1.0) break;
       lvl_in = lvl_out;
+      if (tmx < tmy) {
+        kx += sx;
+        tmx += tdx;
+      } else {
+        ky += sy;
+        tmy += tdy;
+      }
+    }
+  }
+
+  // The rays of one LiDAR column: segments from a common start `a` whose
+  // horizontal directions agree (the rings of an organised scan), as in
+  // mark_free_segment each, with one 2D traversal along the longest of them.
+  // Each ray's z-levels come from its own slope over the same cells; a ray
+  // leaves the traversal in the cell where it ends.
+  struct FanRay {
+    double bx, by, bz;  // end, key units
+    double len2;        // squared horizontal length
+    double s_end = 1;   // where it ends, as a fraction of the longest ray
+    double m = 0;       // z change per unit of that fraction
+    int end_lvl = 0, lvl_in = 0;
+  };
+  std::vector<FanRay> fan;
+  double fan_ax = 0, fan_ay = 0, fan_az = 0;
+
+  // A fan ray from the current start, in the current fan when it points the
+  // same way as its first ray.
+  bool fan_accepts(double bx, double by) const {
+    if (fan.empty()) return true;
+    const double ux = fan.front().bx - fan_ax, uy = fan.front().by - fan_ay;
+    const double vx = bx - fan_ax, vy = by - fan_ay;
+    const double cross = ux * vy - uy * vx, dot = ux * vx + uy * vy;
+    return dot > 0 && cross * cross <= 1e-10 * (ux * ux + uy * uy) * (vx * vx + vy * vy);
+  }
+
+  void flush_fan() {
+    if (fan.size() == 1) {
+      const FanRay& r = fan.front();
+      mark_free_segment(fan_ax, fan_ay, fan_az, r.bx, r.by, r.bz);
+    } else if (!fan.empty()) {
+      mark_free_fan();
+    }
+    fan.clear();
+  }
+
+  void mark_free_fan() {
+    std::sort(fan.begin(), fan.end(), [](const FanRay& p, const FanRay& q) { return p.len2 > q.len2; });
+    const double ax = fan_ax, ay = fan_ay, az = fan_az;
+    const FanRay& ref = fan.front();
+    const double ref_len = std::sqrt(ref.len2);
+    const int lvl0 = fast_floor(az) + lvl_of_key;
+    size_t active = fan.size();
+    for (FanRay& r : fan) {
+      r.s_end = std::sqrt(r.len2) / ref_len;
+      r.m = r.s_end > 0 ? (r.bz - az) / r.s_end : 0.0;
+      r.end_lvl = fast_floor(r.bz) + lvl_of_key;
+      r.lvl_in = lvl0;
+    }
+    int kx = fast_floor(ax), ky = fast_floor(ay);
+    const int ex = fast_floor(ref.bx), ey = fast_floor(ref.by);
+    const double dx = ref.bx - ax, dy = ref.by - ay;
+    const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    double tmx = kInf, tmy = kInf, tdx = kInf, tdy = kInf;
+    if (dx != 0) {
+      tmx = (kx + (dx > 0 ? 1 : 0) - ax) / dx;
+      tdx = 1.0 / std::abs(dx);
+    }
+    if (dy != 0) {
+      tmy = (ky + (dy > 0 ? 1 : 0) - ay) / dy;
+      tdy = 1.0 / std::abs(dy);
+    }
+    const int W = grid.width(), H = grid.height();
+    const int max_steps = std::abs(ex - kx) + std::abs(ey - ky) + 1;
+    for (int step = 0; step <= max_steps && active > 0; ++step) {
+      const bool last = (kx == ex && ky == ey) || step == max_steps;
+      const double s_out = last ? 1.0 : std::min(1.0, std::min(tmx, tmy));
+      uint64_t bits = 0;
+      for (size_t j = 0; j < active; ++j) {
+        FanRay& r = fan[j];
+        const bool ends = last || s_out >= r.s_end;
+        const int lvl_out = fast_floor(az + r.m * (ends ? r.s_end : s_out)) + lvl_of_key;
+        int l0 = std::min(r.lvl_in, lvl_out);
+        int l1 = std::max(r.lvl_in, lvl_out);
+        r.lvl_in = lvl_out;
+        if (l1 < 0 || l0 >= nz) continue;
+        l0 = std::max(l0, 0);
+        l1 = std::min(l1, nz - 1);
+        uint64_t rb = ((uint64_t{2} << l1) - 1) & ~((uint64_t{1} << l0) - 1);
+        if (ends && r.end_lvl >= 0 && r.end_lvl < nz) rb &= ~(uint64_t{1} << r.end_lvl);
+        bits |= rb;
+      }
+      // The fan is sorted longest first: the rays that ended are its tail.
+      while (active > 0 && (last || s_out >= fan[active - 1].s_end)) --active;
+      const int cx = kx + cx_of_key, cy = ky + cy_of_key;
+      if (bits && cx >= 0 && cy >= 0 && cx < W && cy < H) {
+        const size_t i = static_cast<size_t>(cy) * W + cx;
+        if (!touched_flag[i]) {
+          touched_flag[i] = 1;
+          touched.push_back(static_cast<uint32_t>(i));
+        }
+        scan_free[i] |= bits;
+      }
+      if (last || s_out >= 1.0) break;
       if (tmx < tmy) {
         kx += sx;
         tmx += tdx;
@@ -345,9 +468,24 @@ void OccupancyMapper::insert_scan(const hal::LidarScan& scan, const hal::Pose& p
     const octomap::point3d a = origin + d * static_cast<float>(t0);
     const octomap::point3d b = origin + d * static_cast<float>(t1);
     const double r = m.inv_res;
-    m.mark_free_segment(a.x() * r, a.y() * r, a.z() * r, b.x() * r, b.y() * r, b.z() * r);
+    const double bx = b.x() * r, by = b.y() * r, bz = b.z() * r;
+    if (t0 > 0) {  // starts where it enters the band: a segment of its own
+      m.mark_free_segment(a.x() * r, a.y() * r, a.z() * r, bx, by, bz);
+    } else {
+      // From the sensor: one fan per LiDAR column.
+      const double hx = bx - a.x() * r, hy = by - a.y() * r;
+      if (!m.fan_accepts(bx, by)) m.flush_fan();
+      if (m.fan.empty()) {
+        m.fan_ax = a.x() * r;
+        m.fan_ay = a.y() * r;
+        m.fan_az = a.z() * r;
+      }
+      m.fan.push_back({bx, by, bz, hx * hx + hy * hy});
+      if (hx * hx + hy * hy < 1e-12) m.flush_fan();  // straight up or down: no direction to share
+    }
     if (!hit && t1 >= 1.0) m.mark(ek, false);  // a cut ray is free up to its end
   }
+  m.flush_fan();
 
   // Occupied wins over free within one scan (as in OctoMap's insertPointCloud).
   for (uint32_t i : m.touched) {
@@ -398,6 +536,14 @@ const GridMap& OccupancyMapper::grid() const { return impl_->grid; }
 Cell OccupancyMapper::own_at(CellIndex c) const {
   return impl_->grid.in_bounds(c) ? impl_->own[impl_->grid.index(c)] : Cell::Unknown;
 }
+
+OccupancyMapper::BandColumn OccupancyMapper::band_column(CellIndex c) const {
+  if (!impl_->grid.in_bounds(c)) return {};
+  const size_t i = impl_->grid.index(c);
+  return {impl_->known[i], impl_->occ[i]};
+}
+
+int OccupancyMapper::band_levels() const { return impl_->nz; }
 
 // The cells whose centre lies within `half_width` of the segment a-b become free
 // (a point when a == b).
@@ -453,7 +599,8 @@ size_t OccupancyMapper::memory_bytes() const {
   const Impl& m = *impl_;
   const size_t n = m.own.size();
   return m.tree.memoryUsage() + n * (3 * sizeof(Cell) + 6 * sizeof(uint64_t) + 2) +
-         (m.touched.capacity() + m.changed.capacity()) * sizeof(uint32_t);
+         (m.touched.capacity() + m.changed.capacity()) * sizeof(uint32_t) +
+         (m.blocks.capacity() + m.pairs.capacity()) * sizeof(octomap::OcTreeNode*);
 }
 
 const MapperStats& OccupancyMapper::stats() const { return impl_->stats; }

@@ -65,6 +65,13 @@ class OccupancyMapper {
   const MapperStats& stats() const;
   // Own observations only (what take_delta reports), before fusion.
   Cell own_at(CellIndex c) const;
+  // The band voxels of one column of the octree, bit l for the l-th voxel
+  // from min_z up: observed at all, and occupied now (diagnostics, tests).
+  struct BandColumn {
+    uint64_t known = 0, occupied = 0;
+  };
+  BandColumn band_column(CellIndex c) const;
+  int band_levels() const;
 
  private:
   struct Impl;

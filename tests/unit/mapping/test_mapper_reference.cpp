@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <octomap/OcTree.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <unordered_set>
@@ -64,6 +65,21 @@ class ReferenceMapper {
       if (on_grid(k)) tree_.updateNode(k, true, true);
   }
 
+  int levels() const { return nz_; }
+  // The band voxels of cell (x, y) as OccupancyMapper::band_column gives them.
+  OccupancyMapper::BandColumn band_column(int x, int y) const {
+    OccupancyMapper::BandColumn col;
+    const hal::Vec2 w = GridMap(g_).to_world({x, y});
+    for (int l = 0; l < nz_; ++l) {
+      const octomap::OcTreeKey k = tree_.coordToKey(w.x, w.y, tree_.keyToCoord(static_cast<octomap::key_type>(zk0_ + l)));
+      if (const auto* n = tree_.search(k)) {
+        col.known |= uint64_t{1} << l;
+        if (tree_.isNodeOccupied(n)) col.occupied |= uint64_t{1} << l;
+      }
+    }
+    return col;
+  }
+
   // Occupied when a band voxel is occupied, free when one is known.
   GridMap project() const {
     GridMap out(g_);
@@ -113,7 +129,27 @@ hal::LidarScan jittered(hal::LidarScan s, uint32_t seed) {
   return s;
 }
 
-void expect_same_maps(double height, double min_z, double max_z, int stride) {
+// Range noise only, as a spinning LiDAR's: each point moved along its own
+// ray, so the rings of a column keep one horizontal direction (the mapper
+// traverses such a column once for all its rings).
+hal::LidarScan range_jittered(hal::LidarScan s, uint32_t seed) {
+  uint32_t x = seed * 2654435761u + 1;
+  for (auto& p : s.points) {
+    x ^= x << 13;
+    x ^= x >> 17;
+    x ^= x << 5;
+    const double r = std::sqrt(double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z);
+    const double f = 1.0 + (static_cast<double>(x % 20001) / 10000.0 - 1.0) * 0.03 / std::max(r, 0.1);
+    p.x = static_cast<float>(p.x * f);
+    p.y = static_cast<float>(p.y * f);
+    p.z = static_cast<float>(p.z * f);
+  }
+  return s;
+}
+
+enum class Noise { Jitter, Range };
+
+void expect_same_maps(double height, double min_z, double max_z, int stride, Noise noise = Noise::Jitter) {
   const GridMap truth = testing::house_truth();
   MapperConfig cfg;
   cfg.min_z = min_z;
@@ -125,7 +161,8 @@ void expect_same_maps(double height, double min_z, double max_z, int stride) {
                              {4.1, 4.2, height, 2.0},    {12.3, 12.6, height, 3.0}, {18.7, 11.1, height, -2.2}};
   uint32_t seed = 1;
   for (const auto& p : poses) {
-    const hal::LidarScan scan = jittered(testing::ring_scan(truth, p, 16, 900, 20.0), seed++);
+    const hal::LidarScan ring = testing::ring_scan(truth, p, 16, 900, 20.0);
+    const hal::LidarScan scan = noise == Noise::Jitter ? jittered(ring, seed++) : range_jittered(ring, seed++);
     fast.insert_scan(scan, p);
     ref.insert(scan, p);
     // Scanned twice from the same place: saturation and re-observation.
@@ -143,6 +180,32 @@ void expect_same_maps(double height, double min_z, double max_z, int stride) {
   }
   std::printf("band [%.2f, %.2f] stride %d: %zu of %zu known cells differ, occupied %zu vs %zu\n", min_z, max_z, stride,
               differ, known, occupied_got, occupied_want);
+  // Voxel by voxel: the band voxels observed, and those occupied. The two
+  // traversals differ in floating point (OctoMap's 3D DDA in float points
+  // with its own length cut-off, ours column by column in double), so
+  // voxels a ray only grazes go either way: up to about 2.5 % inside the
+  // band here. A ray cut where it leaves the band ends exactly on the face
+  // of the band's bottom or top voxel, a tie either may round either way,
+  // so those two levels are compared apart, with more slack. (A wrong slope
+  // per ring in a column's shared traversal gives 13 % and more inside.)
+  ASSERT_EQ(fast.band_levels(), ref.levels());
+  const int nz = ref.levels();
+  const uint64_t faces = (uint64_t{1} | uint64_t{1} << (nz - 1));
+  size_t inner = 0, inner_differ = 0, face = 0, face_differ = 0;
+  for (int y = 0; y < truth.height(); ++y)
+    for (int x = 0; x < truth.width(); ++x) {
+      const auto a = fast.band_column({x, y});
+      const auto b = ref.band_column(x, y);
+      const uint64_t d = (a.known ^ b.known) | ((a.occupied ^ b.occupied) & a.known & b.known);
+      inner += std::popcount(b.known & ~faces);
+      inner_differ += std::popcount(d & ~faces);
+      face += std::popcount(b.known & faces);
+      face_differ += std::popcount(d & faces);
+    }
+  std::printf("  voxels: %zu of %zu inside the band differ, %zu of %zu on its faces\n", inner_differ, inner, face_differ,
+              face);
+  EXPECT_LE(inner_differ, inner / 25) << "voxels differing: " << inner_differ << " of " << inner;
+  EXPECT_LE(face_differ, face / 5) << "voxels on the band's faces differing: " << face_differ << " of " << face;
   ASSERT_GT(known, 20000u);  // a large part of the house is mapped
   ASSERT_GT(occupied_want, 500u);
   // The same voxels up to floating-point ties on voxel faces.
@@ -153,6 +216,12 @@ void expect_same_maps(double height, double min_z, double max_z, int stride) {
 TEST(MapperReference, GroundBandEqualsPlainOctomap) { expect_same_maps(0.5, 0.1, 1.3, 2); }
 TEST(MapperReference, DroneBandEqualsPlainOctomap) { expect_same_maps(1.5, 1.1, 1.8, 2); }
 TEST(MapperReference, EveryPointEqualsPlainOctomap) { expect_same_maps(0.5, 0.15, 2.0, 1); }
+// Organised columns: the rings of a column share one traversal.
+TEST(MapperReference, ColumnsOfRingsEqualPlainOctomap) {
+  expect_same_maps(0.5, 0.1, 1.3, 1, Noise::Range);
+  expect_same_maps(1.5, 1.1, 1.8, 2, Noise::Range);
+  expect_same_maps(0.5, 0.15, 2.0, 3, Noise::Range);
+}
 
 }  // namespace
 }  // namespace dvlc::onboard
