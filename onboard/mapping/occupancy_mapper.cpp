@@ -39,6 +39,43 @@ inline int fast_floor(double v) {
   return i - (v < i ? 1 : 0);
 }
 
+// A 2D DDA over the octree's x-y key columns along the segment a -> b (key
+// units): the columns in the order the segment crosses them, each with the
+// fraction of the segment at which it leaves (1 in b's column).
+struct ColumnWalk {
+  int kx, ky, ex, ey, sx, sy, max_steps;
+  double tmx, tmy, tdx, tdy;
+  ColumnWalk(double ax, double ay, double bx, double by)
+      : kx(fast_floor(ax)), ky(fast_floor(ay)), ex(fast_floor(bx)), ey(fast_floor(by)) {
+    const double dx = bx - ax, dy = by - ay;
+    sx = dx > 0 ? 1 : -1;
+    sy = dy > 0 ? 1 : -1;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    tmx = tmy = tdx = tdy = kInf;
+    if (dx != 0) {
+      tmx = (kx + (dx > 0 ? 1 : 0) - ax) / dx;
+      tdx = 1.0 / std::abs(dx);
+    }
+    if (dy != 0) {
+      tmy = (ky + (dy > 0 ? 1 : 0) - ay) / dy;
+      tdy = 1.0 / std::abs(dy);
+    }
+    max_steps = std::abs(ex - kx) + std::abs(ey - ky) + 1;
+  }
+  // The current column is b's (or the walk has run its course).
+  bool last(int step) const { return (kx == ex && ky == ey) || step == max_steps; }
+  double s_out(bool last_column) const { return last_column ? 1.0 : std::min(1.0, std::min(tmx, tmy)); }
+  void advance() {
+    if (tmx < tmy) {
+      kx += sx;
+      tmx += tdx;
+    } else {
+      ky += sy;
+      tmy += tdy;
+    }
+  }
+};
+
 // An OcTree whose leaves are reached from cached inner nodes. Updates are
 // lazy as with updateNode(..., lazy_eval = true): inner nodes are not
 // refreshed and nothing is ever pruned, so a cached node stays valid and a
@@ -237,58 +274,40 @@ struct OccupancyMapper::Impl {
   // resolution): every voxel the segment passes through but b's own, as
   // OctoMap's computeRayKeys. Columns off the grid are skipped.
   void mark_free_segment(double ax, double ay, double az, double bx, double by, double bz) {
-    int kx = fast_floor(ax), ky = fast_floor(ay);
-    const int ex = fast_floor(bx), ey = fast_floor(by);
-    const double dx = bx - ax, dy = by - ay, dz = bz - az;
-    const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    double tmx = kInf, tmy = kInf, tdx = kInf, tdy = kInf;
-    if (dx != 0) {
-      tmx = (kx + (dx > 0 ? 1 : 0) - ax) / dx;
-      tdx = 1.0 / std::abs(dx);
-    }
-    if (dy != 0) {
-      tmy = (ky + (dy > 0 ? 1 : 0) - ay) / dy;
-      tdy = 1.0 / std::abs(dy);
-    }
+    ColumnWalk w(ax, ay, bx, by);
+    const double dz = bz - az;
     const int end_lvl = fast_floor(bz) + lvl_of_key;
     const int W = grid.width(), H = grid.height();
     // The level where the ray enters a column is the one where it left the
     // previous column (the same s, so the same z): floored once.
     int lvl_in = fast_floor(az) + lvl_of_key;
-    const int max_steps = std::abs(ex - kx) + std::abs(ey - ky) + 1;
-    for (int step = 0; step <= max_steps; ++step) {
-      const bool last = (kx == ex && ky == ey) || step == max_steps;
-      const double s_out = last ? 1.0 : std::min(1.0, std::min(tmx, tmy));
+    for (int step = 0; step <= w.max_steps; ++step) {
+      const bool last = w.last(step);
+      const double s_out = w.s_out(last);
       const int lvl_out = fast_floor(az + dz * s_out) + lvl_of_key;
       // floor(min(z0, z1)) = min(floor(z0), floor(z1)): floor is monotone.
       int l0 = std::min(lvl_in, lvl_out);
       int l1 = std::max(lvl_in, lvl_out);
-      const int cx = kx + cx_of_key, cy = ky + cy_of_key;
+      const int cx = w.kx + cx_of_key, cy = w.ky + cy_of_key;
       if (l1 >= 0 && l0 < nz && cx >= 0 && cy >= 0 && cx < W && cy < H) {
         l0 = std::max(l0, 0);
         l1 = std::min(l1, nz - 1);
         uint64_t bits = ((uint64_t{2} << l1) - 1) & ~((uint64_t{1} << l0) - 1);
         if (last && end_lvl >= 0 && end_lvl < nz) bits &= ~(uint64_t{1} << end_lvl);
-        if (bits) {
-          const size_t i = static_cast<size_t>(cy) * W + cx;
-          if (!touched_flag[i]) {
-            touched_flag[i] = 1;
-            touched.push_back(static_cast<uint32_t>(i));
-          }
-          scan_free[i] |= bits;
-        }
+        if (bits) mark_free_bits(static_cast<size_t>(cy) * W + cx, bits);
       }
       if (last || s_out >= 1.0) break;
       lvl_in = lvl_out;
-      if (tmx < tmy) {
-        kx += sx;
-        tmx += tdx;
-      } else {
-        ky += sy;
-        tmy += tdy;
-      }
+      w.advance();
     }
+  }
+
+  void mark_free_bits(size_t i, uint64_t bits) {
+    if (!touched_flag[i]) {
+      touched_flag[i] = 1;
+      touched.push_back(static_cast<uint32_t>(i));
+    }
+    scan_free[i] |= bits;
   }
 
   // The rays of one LiDAR column: segments from a common start `a` whose
@@ -339,25 +358,11 @@ struct OccupancyMapper::Impl {
       r.end_lvl = fast_floor(r.bz) + lvl_of_key;
       r.lvl_in = lvl0;
     }
-    int kx = fast_floor(ax), ky = fast_floor(ay);
-    const int ex = fast_floor(ref.bx), ey = fast_floor(ref.by);
-    const double dx = ref.bx - ax, dy = ref.by - ay;
-    const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    double tmx = kInf, tmy = kInf, tdx = kInf, tdy = kInf;
-    if (dx != 0) {
-      tmx = (kx + (dx > 0 ? 1 : 0) - ax) / dx;
-      tdx = 1.0 / std::abs(dx);
-    }
-    if (dy != 0) {
-      tmy = (ky + (dy > 0 ? 1 : 0) - ay) / dy;
-      tdy = 1.0 / std::abs(dy);
-    }
+    ColumnWalk w(ax, ay, ref.bx, ref.by);
     const int W = grid.width(), H = grid.height();
-    const int max_steps = std::abs(ex - kx) + std::abs(ey - ky) + 1;
-    for (int step = 0; step <= max_steps && active > 0; ++step) {
-      const bool last = (kx == ex && ky == ey) || step == max_steps;
-      const double s_out = last ? 1.0 : std::min(1.0, std::min(tmx, tmy));
+    for (int step = 0; step <= w.max_steps && active > 0; ++step) {
+      const bool last = w.last(step);
+      const double s_out = w.s_out(last);
       uint64_t bits = 0;
       for (size_t j = 0; j < active; ++j) {
         FanRay& r = fan[j];
@@ -375,23 +380,10 @@ struct OccupancyMapper::Impl {
       }
       // The fan is sorted longest first: the rays that ended are its tail.
       while (active > 0 && (last || s_out >= fan[active - 1].s_end)) --active;
-      const int cx = kx + cx_of_key, cy = ky + cy_of_key;
-      if (bits && cx >= 0 && cy >= 0 && cx < W && cy < H) {
-        const size_t i = static_cast<size_t>(cy) * W + cx;
-        if (!touched_flag[i]) {
-          touched_flag[i] = 1;
-          touched.push_back(static_cast<uint32_t>(i));
-        }
-        scan_free[i] |= bits;
-      }
+      const int cx = w.kx + cx_of_key, cy = w.ky + cy_of_key;
+      if (bits && cx >= 0 && cy >= 0 && cx < W && cy < H) mark_free_bits(static_cast<size_t>(cy) * W + cx, bits);
       if (last || s_out >= 1.0) break;
-      if (tmx < tmy) {
-        kx += sx;
-        tmx += tdx;
-      } else {
-        ky += sy;
-        tmy += tdy;
-      }
+      w.advance();
     }
   }
 
