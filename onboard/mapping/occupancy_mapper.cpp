@@ -17,9 +17,10 @@
 // computeRayKeys visits, one bit-mask OR per column instead of one key per
 // voxel. The rays of one LiDAR column (an organised scan's rings: one
 // start, one horizontal direction) share one such traversal, each ray
-// adding its own levels to the columns it crosses. Voxel updates reach the octree's leaves from their cached parent
-// node (BandOcTree): one step down instead of OctoMap's two full descents
-// (search, then updateNodeRecurs) per update.
+// adding its own levels to the columns it crosses. Voxel updates reach the
+// octree's leaves from their cached parent node (BandOcTree): one step down
+// instead of OctoMap's two full descents (search, then updateNodeRecurs) per
+// update.
 #include "onboard/mapping/occupancy_mapper.hpp"
 
 #include <octomap/OcTree.h>
@@ -76,12 +77,35 @@ struct ColumnWalk {
   }
 };
 
+// Inner octree nodes by key, one per 2^shift x 2^shift x 2^shift keys over
+// the grid's columns and the band: found once, then reused.
+struct NodeCache {
+  int shift = 0, x0 = 0, y0 = 0, z0 = 0, nx = 0, ny = 0;
+  std::vector<octomap::OcTreeNode*> nodes;
+  // Keys kx0 .. kx0 + w - 1, ky0 .. ky0 + h - 1, kz0 .. kz0 + d - 1.
+  void cover(int sh, int kx0, int ky0, int kz0, int w, int h, int d) {
+    shift = sh;
+    x0 = kx0 >> sh;
+    y0 = ky0 >> sh;
+    z0 = kz0 >> sh;
+    nx = ((kx0 + w - 1) >> sh) - x0 + 1;
+    ny = ((ky0 + h - 1) >> sh) - y0 + 1;
+    const int nz = ((kz0 + d - 1) >> sh) - z0 + 1;
+    nodes.assign(static_cast<size_t>(nx) * ny * nz, nullptr);
+  }
+  octomap::OcTreeNode*& at(const octomap::OcTreeKey& k) {
+    return nodes[(static_cast<size_t>((k[2] >> shift) - z0) * ny + static_cast<size_t>((k[1] >> shift) - y0)) * nx +
+                 static_cast<size_t>((k[0] >> shift) - x0)];
+  }
+};
+
 // An OcTree whose leaves are reached from cached inner nodes. Updates are
 // lazy as with updateNode(..., lazy_eval = true): inner nodes are not
 // refreshed and nothing is ever pruned, so a cached node stays valid and a
 // missing child is simply created.
 class BandOcTree : public octomap::OcTree {
  public:
+  static constexpr int kDepth = 16;       // OctoMap's tree depth (keys of 16 bits)
   static constexpr int kBlockDepth = 13;  // a cached node spans 8 x 8 x 8 voxels
   static constexpr int kPairDepth = 15;   // and one below it 2 x 2 x 2
 
@@ -153,21 +177,10 @@ struct OccupancyMapper::Impl {
     cx_of_key = 32768 - kx_off;
     cy_of_key = 32768 - ky_off;
     lvl_of_key = 32768 - zk0;
-    // Block cache: one inner node per 8 x 8 x 8 keys over the grid and band.
-    bx0 = kx_off >> 3;
-    by0 = ky_off >> 3;
-    bz0 = zk0 >> 3;
-    bnx = ((kx_off + g.width - 1) >> 3) - bx0 + 1;
-    bny = ((ky_off + g.height - 1) >> 3) - by0 + 1;
-    bnz = ((zk0 + nz - 1) >> 3) - bz0 + 1;
-    blocks.assign(static_cast<size_t>(bnx) * bny * bnz, nullptr);
-    px0 = kx_off >> 1;
-    py0 = ky_off >> 1;
-    pz0 = zk0 >> 1;
-    pnx = ((kx_off + g.width - 1) >> 1) - px0 + 1;
-    pny = ((ky_off + g.height - 1) >> 1) - py0 + 1;
-    pnz = ((zk0 + nz - 1) >> 1) - pz0 + 1;
-    pairs.assign(static_cast<size_t>(pnx) * pny * pnz, nullptr);
+    // Node caches over the grid and band: one node per 8 x 8 x 8 keys, and
+    // one per 2 x 2 x 2 (the leaves' parents).
+    blocks.cover(BandOcTree::kDepth - BandOcTree::kBlockDepth, kx_off, ky_off, zk0, g.width, g.height, nz);
+    pairs.cover(BandOcTree::kDepth - BandOcTree::kPairDepth, kx_off, ky_off, zk0, g.width, g.height, nz);
   }
 
   MapperConfig cfg;
@@ -186,10 +199,7 @@ struct OccupancyMapper::Impl {
   float min_log = 0, max_log = 0, hit_log = 0, miss_log = 0;
   double inv_res = 10;
   int cx_of_key = 0, cy_of_key = 0, lvl_of_key = 0;  // cell = floor(coord / res) + these
-  int bx0 = 0, by0 = 0, bz0 = 0, bnx = 0, bny = 0, bnz = 0;
-  std::vector<octomap::OcTreeNode*> blocks;
-  int px0 = 0, py0 = 0, pz0 = 0, pnx = 0, pny = 0, pnz = 0;
-  std::vector<octomap::OcTreeNode*> pairs;  // the nodes one above the leaves, found once
+  NodeCache blocks, pairs;
   MapperStats stats;
 
   uint64_t all_levels() const { return nz >= 64 ? ~uint64_t{0} : ((uint64_t{1} << nz) - 1); }
@@ -257,13 +267,9 @@ struct OccupancyMapper::Impl {
   // The leaf of a band key on the grid: one step down from its cached
   // parent, which is found once from its cached block.
   octomap::OcTreeNode* leaf(const octomap::OcTreeKey& k) {
-    const size_t p = (static_cast<size_t>((k[2] >> 1) - pz0) * pny + static_cast<size_t>((k[1] >> 1) - py0)) * pnx +
-                     static_cast<size_t>((k[0] >> 1) - px0);
-    octomap::OcTreeNode*& pair = pairs[p];
+    octomap::OcTreeNode*& pair = pairs.at(k);
     if (!pair) {
-      const size_t b = (static_cast<size_t>((k[2] >> 3) - bz0) * bny + static_cast<size_t>((k[1] >> 3) - by0)) * bnx +
-                       static_cast<size_t>((k[0] >> 3) - bx0);
-      octomap::OcTreeNode*& block = blocks[b];
+      octomap::OcTreeNode*& block = blocks.at(k);
       if (!block) block = tree.descend(nullptr, k, 0, BandOcTree::kBlockDepth);
       pair = tree.descend(block, k, BandOcTree::kBlockDepth, BandOcTree::kPairDepth);
     }
@@ -285,21 +291,28 @@ struct OccupancyMapper::Impl {
       const bool last = w.last(step);
       const double s_out = w.s_out(last);
       const int lvl_out = fast_floor(az + dz * s_out) + lvl_of_key;
-      // floor(min(z0, z1)) = min(floor(z0), floor(z1)): floor is monotone.
-      int l0 = std::min(lvl_in, lvl_out);
-      int l1 = std::max(lvl_in, lvl_out);
       const int cx = w.kx + cx_of_key, cy = w.ky + cy_of_key;
-      if (l1 >= 0 && l0 < nz && cx >= 0 && cy >= 0 && cx < W && cy < H) {
-        l0 = std::max(l0, 0);
-        l1 = std::min(l1, nz - 1);
-        uint64_t bits = ((uint64_t{2} << l1) - 1) & ~((uint64_t{1} << l0) - 1);
-        if (last && end_lvl >= 0 && end_lvl < nz) bits &= ~(uint64_t{1} << end_lvl);
-        if (bits) mark_free_bits(static_cast<size_t>(cy) * W + cx, bits);
-      }
+      if (cx >= 0 && cy >= 0 && cx < W && cy < H)
+        if (const uint64_t bits = level_bits(lvl_in, lvl_out, last ? end_lvl : -1))
+          mark_free_bits(static_cast<size_t>(cy) * W + cx, bits);
       if (last || s_out >= 1.0) break;
       lvl_in = lvl_out;
       w.advance();
     }
+  }
+
+  // The band levels a ray covers in one column, entering at lvl_in and
+  // leaving at lvl_out, but end_lvl (its end voxel's level; -1: none here).
+  uint64_t level_bits(int lvl_in, int lvl_out, int end_lvl) const {
+    // floor(min(z0, z1)) = min(floor(z0), floor(z1)): floor is monotone.
+    int l0 = std::min(lvl_in, lvl_out);
+    int l1 = std::max(lvl_in, lvl_out);
+    if (l1 < 0 || l0 >= nz) return 0;
+    l0 = std::max(l0, 0);
+    l1 = std::min(l1, nz - 1);
+    uint64_t bits = ((uint64_t{2} << l1) - 1) & ~((uint64_t{1} << l0) - 1);
+    if (end_lvl >= 0 && end_lvl < nz) bits &= ~(uint64_t{1} << end_lvl);
+    return bits;
   }
 
   void mark_free_bits(size_t i, uint64_t bits) {
@@ -368,15 +381,8 @@ struct OccupancyMapper::Impl {
         FanRay& r = fan[j];
         const bool ends = last || s_out >= r.s_end;
         const int lvl_out = fast_floor(az + r.m * (ends ? r.s_end : s_out)) + lvl_of_key;
-        int l0 = std::min(r.lvl_in, lvl_out);
-        int l1 = std::max(r.lvl_in, lvl_out);
+        bits |= level_bits(r.lvl_in, lvl_out, ends ? r.end_lvl : -1);
         r.lvl_in = lvl_out;
-        if (l1 < 0 || l0 >= nz) continue;
-        l0 = std::max(l0, 0);
-        l1 = std::min(l1, nz - 1);
-        uint64_t rb = ((uint64_t{2} << l1) - 1) & ~((uint64_t{1} << l0) - 1);
-        if (ends && r.end_lvl >= 0 && r.end_lvl < nz) rb &= ~(uint64_t{1} << r.end_lvl);
-        bits |= rb;
       }
       // The fan is sorted longest first: the rays that ended are its tail.
       while (active > 0 && (last || s_out >= fan[active - 1].s_end)) --active;
@@ -460,20 +466,21 @@ void OccupancyMapper::insert_scan(const hal::LidarScan& scan, const hal::Pose& p
     const octomap::point3d a = origin + d * static_cast<float>(t0);
     const octomap::point3d b = origin + d * static_cast<float>(t1);
     const double r = m.inv_res;
+    const double ax = a.x() * r, ay = a.y() * r, az = a.z() * r;
     const double bx = b.x() * r, by = b.y() * r, bz = b.z() * r;
     if (t0 > 0) {  // starts where it enters the band: a segment of its own
-      m.mark_free_segment(a.x() * r, a.y() * r, a.z() * r, bx, by, bz);
+      m.mark_free_segment(ax, ay, az, bx, by, bz);
     } else {
       // From the sensor: one fan per LiDAR column.
-      const double hx = bx - a.x() * r, hy = by - a.y() * r;
       if (!m.fan_accepts(bx, by)) m.flush_fan();
       if (m.fan.empty()) {
-        m.fan_ax = a.x() * r;
-        m.fan_ay = a.y() * r;
-        m.fan_az = a.z() * r;
+        m.fan_ax = ax;
+        m.fan_ay = ay;
+        m.fan_az = az;
       }
-      m.fan.push_back({bx, by, bz, hx * hx + hy * hy});
-      if (hx * hx + hy * hy < 1e-12) m.flush_fan();  // straight up or down: no direction to share
+      const double len2 = (bx - ax) * (bx - ax) + (by - ay) * (by - ay);
+      m.fan.push_back({bx, by, bz, len2});
+      if (len2 < 1e-12) m.flush_fan();  // straight up or down: no direction to share
     }
     if (!hit && t1 >= 1.0) m.mark(ek, false);  // a cut ray is free up to its end
   }
@@ -592,7 +599,7 @@ size_t OccupancyMapper::memory_bytes() const {
   const size_t n = m.own.size();
   return m.tree.memoryUsage() + n * (3 * sizeof(Cell) + 6 * sizeof(uint64_t) + 2) +
          (m.touched.capacity() + m.changed.capacity()) * sizeof(uint32_t) +
-         (m.blocks.capacity() + m.pairs.capacity()) * sizeof(octomap::OcTreeNode*);
+         (m.blocks.nodes.capacity() + m.pairs.nodes.capacity()) * sizeof(octomap::OcTreeNode*);
 }
 
 const MapperStats& OccupancyMapper::stats() const { return impl_->stats; }

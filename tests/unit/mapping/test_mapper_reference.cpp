@@ -111,20 +111,29 @@ class ReferenceMapper {
   double z_lo_ = 0, z_hi_ = 0;
 };
 
+// A deterministic stream of numbers in [-1, 1] (xorshift).
+class Unit {
+ public:
+  explicit Unit(uint32_t seed) : x_(seed * 2654435761u + 1) {}
+  double next() {
+    x_ ^= x_ << 13;
+    x_ ^= x_ >> 17;
+    x_ ^= x_ << 5;
+    return static_cast<double>(x_ % 20001) / 10000.0 - 1.0;
+  }
+
+ private:
+  uint32_t x_;
+};
+
 // Ring scans with a deterministic jitter of a few centimetres (noise-like
 // float positions; no two points on a voxel boundary by construction).
 hal::LidarScan jittered(hal::LidarScan s, uint32_t seed) {
-  uint32_t x = seed * 2654435761u + 1;
-  auto next = [&] {
-    x ^= x << 13;
-    x ^= x >> 17;
-    x ^= x << 5;
-    return (static_cast<double>(x % 20001) / 10000.0 - 1.0) * 0.02;
-  };
+  Unit u(seed);
   for (auto& p : s.points) {
-    p.x += static_cast<float>(next());
-    p.y += static_cast<float>(next());
-    p.z += static_cast<float>(next());
+    p.x += static_cast<float>(u.next() * 0.02);
+    p.y += static_cast<float>(u.next() * 0.02);
+    p.z += static_cast<float>(u.next() * 0.02);
   }
   return s;
 }
@@ -133,13 +142,10 @@ hal::LidarScan jittered(hal::LidarScan s, uint32_t seed) {
 // ray, so the rings of a column keep one horizontal direction (the mapper
 // traverses such a column once for all its rings).
 hal::LidarScan range_jittered(hal::LidarScan s, uint32_t seed) {
-  uint32_t x = seed * 2654435761u + 1;
+  Unit u(seed);
   for (auto& p : s.points) {
-    x ^= x << 13;
-    x ^= x >> 17;
-    x ^= x << 5;
     const double r = std::sqrt(double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z);
-    const double f = 1.0 + (static_cast<double>(x % 20001) / 10000.0 - 1.0) * 0.03 / std::max(r, 0.1);
+    const double f = 1.0 + u.next() * 0.03 / std::max(r, 0.1);
     p.x = static_cast<float>(p.x * f);
     p.y = static_cast<float>(p.y * f);
     p.z = static_cast<float>(p.z * f);
