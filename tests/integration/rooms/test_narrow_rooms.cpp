@@ -9,14 +9,7 @@
 
 using namespace dvlc;
 
-// DISABLED: fails while the agent does not segment narrow regions
-// (RoomSegConfig::narrow_regions is off in Agent::rooms_tick; see there).
-// DISABLED, a known failure: the garage is now a region and is classified
-// as one, but its entry point lies just 0.8 m inside the strip; the robot
-// stops within 0.4 m of it, is not "well inside", and is sent to the same
-// point again (taking the tolerance off the margin fixed this, but let a
-// robot check a corridor's end as the garage in the restart fault mission).
-TEST(NarrowRooms, DISABLED_GarageFilledByItsCarIsFoundAndConfirmed) {
+TEST(NarrowRooms, GarageFilledByItsCarIsFoundAndConfirmed) {
   tools::RunOptions o;
   o.scenario = "tests/integration/rooms/narrow_garage.yaml";
   o.seed = 1;
