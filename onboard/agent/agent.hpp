@@ -160,13 +160,17 @@ class Agent {
   void room_check_scene(const Pending& p, const std::string& statement);
   void on_room_check(const Json& reply);
   bool ruled_out(const std::string& type, int room) const;
+  // Where checks of the region `room` as `type` saw too little to tell
+  // ("Unknown"), recently: the next check looks from elsewhere.
+  std::vector<hal::Vec2> inconclusive_views(const std::string& type, int room) const;
   void on_blocked_door(const Pending& p, const Json& reply);
   void on_summary(const Pending& p, const Json& reply);
   void rooms_tick();
   AreaObservation observe_area(const RoomSegmentation& seg, int room, const std::string& text, hal::Vec2 text_at) const;
   void on_room_classification(const Json& reply);
   void on_place_selection(const Json& reply);
-  hal::Vec2 entry_point(const RoomRegion& region, CellIndex here) const;
+  std::optional<hal::Vec2> entry_point(const RoomRegion& region, CellIndex here,
+                                       const std::vector<hal::Vec2>& looked_from = {}) const;
   void termination_tick();
   void on_termination(const Json& reply);
   DoorRecord* find_door(hal::Vec2 p);

@@ -23,6 +23,7 @@ namespace {
 constexpr double kEnteredMarginM = 0.8;  // labelling a room from where the robot stands
 constexpr double kEntryExtraMarginM = 0.6;  // the entry goal lies this much deeper
 constexpr double kEntryToleranceM = 0.4;    // and is reached this closely
+constexpr double kNewViewM = 2.0;          // a room checked again is looked at from this far from before
 // A closed door is as tall as a person; what stands in front of it (a table,
 // chairs, a crate) is lower. Above this height the points in a door's box are
 // the leaf's, not an occluder's.
@@ -360,7 +361,11 @@ void Agent::rooms_tick() {
     std::vector<int> elsewhere;
     for (size_t k = 0; k < r.description_bearings.size(); ++k) {
       const int ahead = seg.region_ahead(mapper_->grid(), r.description_at, r.description_bearings[k], kPhotoNearM);
-      if (ahead >= 0 && ahead != r.id) elsewhere.push_back(static_cast<int>(k));
+      if (ahead >= 0 && ahead != r.id) {
+        elsewhere.push_back(static_cast<int>(k));
+        trace(cfg_.self.id, t, "room %d: photo %zu of (%.1f, %.1f) looks into region %d (bearing %.0f deg): left out",
+              r.id, k, r.description_at.x, r.description_at.y, ahead, r.description_bearings[k] * 180.0 / M_PI);
+      }
     }
     const std::string text = elsewhere.empty() ? r.description : without_photos(r.description, elsewhere);
     AreaObservation a = observe_area(seg, r.id, text, r.centroid);
@@ -412,19 +417,27 @@ void Agent::on_place_selection(const Json& reply) {
   // Labelled only from well inside the region (a region can reach past an
   // open doorway); otherwise the robot goes in first.
   if (room_check_ || ruled_out(type, room)) return;
-  if (classified_rooms_.well_inside(mapper_->grid(), here, room, kEnteredMarginM)) {
+  // Where a check saw too little to tell, the next one looks from elsewhere.
+  const std::vector<hal::Vec2> looked = inconclusive_views(type, room);
+  const bool looked_here = std::any_of(looked.begin(), looked.end(), [&](const hal::Vec2& at) {
+    return dist(at, {pose_.x, pose_.y}) <= kNewViewM;
+  });
+  if (!looked_here && classified_rooms_.well_inside(mapper_->grid(), here, room, kEnteredMarginM)) {
     if (!history_.already_found(type, {pose_.x, pose_.y}, 4.0)) start_room_check(type);
     return;
   }
-  // The relevant room is known but not entered: go into it (execute).
+  // The relevant room is known but not entered (or only looked at from
+  // where it told nothing): go into it (execute).
   if (job_ || history_.already_found(type, region->centroid, 4.0)) return;
+  const auto entry = entry_point(*region, here, looked);
+  if (!entry) return;  // no other place in it to look from
   Candidate c;
-  c.position = c.raw = entry_point(*region, here);
+  c.position = c.raw = *entry;
   c.semantic = true;
   c.label = "room " + type;
   c.room_id = room;
   bool moving = motion_.go_to(mapper_->grid(), pose_, c.position, kEntryToleranceM);
-  if (!moving) {
+  if (!moving && looked.empty()) {
     c.position = c.raw = region->centroid;
     moving = motion_.go_to(mapper_->grid(), pose_, c.position, kEntryToleranceM);
   }
@@ -440,8 +453,11 @@ void Agent::on_place_selection(const Json& reply) {
 // The free cell of a region, well inside it, nearest to the robot: where the
 // robot goes to enter the room (the centroid can lie in clutter or unknown).
 // Deeper in than the labelling margin where the room allows, so that a robot
-// that stops within its goal tolerance is still well inside.
-hal::Vec2 Agent::entry_point(const RoomRegion& region, CellIndex here) const {
+// that stops within its goal tolerance is still well inside. Farther than
+// kNewViewM from the places in `looked_from`; none when there is no such
+// cell (with no such places: the centroid).
+std::optional<hal::Vec2> Agent::entry_point(const RoomRegion& region, CellIndex here,
+                                            const std::vector<hal::Vec2>& looked_from) const {
   const GridMap& g = mapper_->grid();
   // In the room's open middle first (clear of the walls it shares with other
   // rooms: beside the doorway, behind the wall, is inside but sees little).
@@ -451,8 +467,10 @@ hal::Vec2 Agent::entry_point(const RoomRegion& region, CellIndex here) const {
   };
   for (const Tier tier : {Tier{kEnteredMarginM + kEntryExtraMarginM, true}, Tier{kEnteredMarginM, true},
                           Tier{kEnteredMarginM + kEntryExtraMarginM, false}, Tier{kEnteredMarginM, false}})
-    if (const auto c = classified_rooms_.nearest_well_inside(g, region, here, tier.margin, tier.through_walls))
+    if (const auto c = classified_rooms_.nearest_well_inside(g, region, here, tier.margin, tier.through_walls,
+                                                             looked_from, kNewViewM))
       return g.to_world(*c);
+  if (!looked_from.empty()) return std::nullopt;
   return region.centroid;
 }
 

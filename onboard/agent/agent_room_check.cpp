@@ -23,6 +23,7 @@ constexpr double kCheckPoseM = 1.0;       // the panorama must be taken here
 constexpr double kRuledOutRadiusM = 2.0;  // a rejected place near a region's centre rules it out
 constexpr double kCheckHoldS = 5.0;       // a robot checking a room waits this long for its panorama
 constexpr double kInconclusiveCheckS = 90.0;  // an "Unknown" check rules the place out this long
+constexpr size_t kMaxInconclusiveViews = 3;   // then the region, for as long
 }  // namespace
 
 void Agent::start_room_check(const std::string& type) {
@@ -56,8 +57,10 @@ void Agent::room_check_scene(const Pending& p, const std::string& statement) {
   a.id = std::to_string(0);  // not = "0": GCC 12 warns falsely there (-Wrestrict, PR 105329)
   room_check_->req.areas = {a};
   room_check_->asked = true;
-  trace(cfg_.self.id, now_s(), "room check: asked about region %d (%zu objects)", classified_rooms_.label_at(mapper_->grid(), here),
-        a.objects.size());
+  std::string names;
+  for (const auto& o : a.objects) names += (names.empty() ? "" : "; ") + o;
+  trace(cfg_.self.id, now_s(), "room check: asked about region %d, %.1f x %.1f m (%zu objects: %s)",
+        classified_rooms_.label_at(mapper_->grid(), here), a.width, a.height, a.objects.size(), names.c_str());
   submit(make_request(cfg_.self.id, room_check_->req), Pending{PromptType::RoomClassification, "room_check"});
 }
 
@@ -74,8 +77,8 @@ void Agent::on_room_check(const Json& reply) {
   const std::string seen = r.value->results.empty() ? "Unknown" : r.value->results.front().area_type;
   if (seen != check.type) {
     trace(cfg_.self.id, now_s(), "room check: not the %s (looks like %s)", check.type.c_str(), seen.c_str());
-    // "Unknown" is no answer (too little seen from here): ruled out only for
-    // a while, so that the room is checked again, from elsewhere, later.
+    // "Unknown" is no answer (too little seen from here): this place is
+    // ruled out for a while, and the room is checked again from elsewhere.
     const bool inconclusive = seen == "Unknown";
     not_rooms_.push_back({check.type, check.at,
                           inconclusive ? now_s() + kInconclusiveCheckS : std::numeric_limits<double>::infinity()});
@@ -87,14 +90,32 @@ void Agent::on_room_check(const Json& reply) {
   set_mode(back == Mode::Execute ? Mode::Explore : back);
 }
 
-bool Agent::ruled_out(const std::string& type, int room) const {
-  for (const auto& [t, at, until] : not_rooms_) {
-    if (t != type || now_s() > until) continue;
-    if (classified_rooms_.label_at(mapper_->grid(), mapper_->grid().to_cell(at.x, at.y)) == room) return true;
-    for (const auto& r : classified_rooms_.rooms)
-      if (r.id == room && std::hypot(r.centroid.x - at.x, r.centroid.y - at.y) < kRuledOutRadiusM) return true;
-  }
+namespace {
+bool in_region(const RoomSegmentation& seg, const GridMap& g, int room, hal::Vec2 at) {
+  if (seg.label_at(g, g.to_cell(at.x, at.y)) == room) return true;
+  for (const auto& r : seg.rooms)
+    if (r.id == room && std::hypot(r.centroid.x - at.x, r.centroid.y - at.y) < kRuledOutRadiusM) return true;
   return false;
+}
+}  // namespace
+
+// A conclusive "not it" rules the region out. Inconclusive checks only rule
+// out the places they were made from (a kitchen checked in line with its
+// door, the fridge in the photo through the door, the door-less photos
+// showing a table and a chair: "Unknown" from there, every 90 s, for 900 s),
+// and the region once it was looked at from kMaxInconclusiveViews places.
+bool Agent::ruled_out(const std::string& type, int room) const {
+  for (const auto& [t, at, until] : not_rooms_)
+    if (t == type && std::isinf(until) && in_region(classified_rooms_, mapper_->grid(), room, at)) return true;
+  return inconclusive_views(type, room).size() >= kMaxInconclusiveViews;
+}
+
+std::vector<hal::Vec2> Agent::inconclusive_views(const std::string& type, int room) const {
+  std::vector<hal::Vec2> out;
+  for (const auto& [t, at, until] : not_rooms_)
+    if (t == type && !std::isinf(until) && now_s() <= until && in_region(classified_rooms_, mapper_->grid(), room, at))
+      out.push_back(at);
+  return out;
 }
 
 }  // namespace dvlc::onboard

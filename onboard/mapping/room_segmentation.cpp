@@ -359,15 +359,21 @@ bool RoomSegmentation::well_inside(const GridMap& g, CellIndex c, int room, doub
 
 std::optional<CellIndex> RoomSegmentation::nearest_well_inside(const GridMap& g, const RoomRegion& region,
                                                                 CellIndex from, double margin_m,
-                                                                bool through_walls) const {
+                                                                bool through_walls, const std::vector<hal::Vec2>& avoid,
+                                                                double avoid_m) const {
   long best = -1;
   CellIndex pick{-1, -1};
+  const auto near_avoided = [&](CellIndex c) {
+    const hal::Vec2 w = g.to_world(c);
+    return std::any_of(avoid.begin(), avoid.end(),
+                       [&](const hal::Vec2& a) { return std::hypot(w.x - a.x, w.y - a.y) <= avoid_m; });
+  };
   for (int y = region.min_y; y <= region.max_y; ++y)
     for (int x = region.min_x; x <= region.max_x; ++x) {
       const long d = static_cast<long>(x - from.x) * (x - from.x) + static_cast<long>(y - from.y) * (y - from.y);
       if (best >= 0 && d >= best) continue;
       const CellIndex c{x, y};
-      if (g.at(c) != Cell::Free || !well_inside(g, c, region.id, margin_m, through_walls)) continue;
+      if (g.at(c) != Cell::Free || near_avoided(c) || !well_inside(g, c, region.id, margin_m, through_walls)) continue;
       best = d;
       pick = c;
     }

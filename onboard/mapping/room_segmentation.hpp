@@ -56,9 +56,12 @@ struct RoomSegmentation {
   // with other explored rooms: a goal in the room's open middle).
   bool well_inside(const GridMap& g, CellIndex c, int room, double margin_m, bool through_walls = false) const;
   // The free cell of `region` well inside it (as above) nearest `from`, the
-  // first in row order among equally near ones; none when no cell is.
+  // first in row order among equally near ones, and farther than avoid_m
+  // from every point of `avoid` (places already looked from); none when no
+  // cell is.
   std::optional<CellIndex> nearest_well_inside(const GridMap& g, const RoomRegion& region, CellIndex from,
-                                               double margin_m, bool through_walls) const;
+                                               double margin_m, bool through_walls,
+                                               const std::vector<hal::Vec2>& avoid = {}, double avoid_m = 0) const;
 };
 
 RoomSegmentation segment_rooms(const GridMap& map, const RoomSegConfig& cfg);

@@ -295,7 +295,7 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
     std::vector<bool> colour_ok(clusters.size(), true);
     const bool image_fits = hints.image && hints.image->width == camera.width && hints.image->height == camera.height;
     if (const auto ref = image_fits ? object_colour(*hints.image, box) : std::nullopt) {
-      bool any = false;
+      std::vector<double> share(clusters.size(), 0.0);
       for (size_t k = 0; k < clusters.size(); ++k) {
         int match = 0;
         for (int i : clusters[k].indices) {
@@ -303,10 +303,22 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
           const int v = std::clamp(static_cast<int>(cloud_v[static_cast<size_t>(i)]), 0, camera.height - 1);
           match += near_colour(hints.image->at(u, v), *ref);
         }
-        colour_ok[k] = match >= kColourMatchShare * static_cast<double>(clusters[k].indices.size());
-        any = any || colour_ok[k];
+        share[k] = match / static_cast<double>(clusters[k].indices.size());
       }
-      if (!any) colour_ok.assign(clusters.size(), true);
+      // Where no cluster reaches the share, one whose points mostly match
+      // still tells the object from what stands in front of it: a strip of
+      // the object a few pixels wide loses points to the pixels beside it
+      // (a stretcher behind a hospital bed, 6 of its 8 points on its colour
+      // and none of the bed's 22: the bed, 1.9 m nearer, was reported).
+      for (const double least : {kColourMatchShare, kColourMajorityShare}) {
+        bool any = false;
+        for (size_t k = 0; k < clusters.size(); ++k) {
+          colour_ok[k] = share[k] >= least;
+          any = any || colour_ok[k];
+        }
+        if (any) break;
+        colour_ok.assign(clusters.size(), true);
+      }
     }
     const double bottom_band = box.y_max - std::max(kBottomBandMinPx, kBottomBandFraction * box.height());
     bool any_inside = false;
@@ -340,7 +352,8 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   // something at most as far as the floor seen at that row: a bag on the
   // floor below a drone's lowest LiDAR ring is that near, not at the far
   // wall the ray reaches (seen: 9.8 m for a backpack 2.3 m away).
-  const auto hit = cast_map_ray(map, {body.x, body.y}, r.bearing, cfg.max_range);
+  auto hit = cast_map_ray(map, {body.x, body.y}, r.bearing, cfg.max_range);
+  if (hit && std::hypot(hit->x - body.x, hit->y - body.y) < cfg.min_ray_range) hit.reset();
   const double bottom = pixel_elevation(camera, box.y_max - 0.5);
   double floor_range = std::numeric_limits<double>::infinity();
   if (bottom < -kMinFloorElevation) floor_range = camera_z / std::tan(-bottom);

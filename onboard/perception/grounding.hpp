@@ -22,6 +22,10 @@ struct GroundingConfig {
   // nearest cluster) by default: at 0.5, 30 generated buildings gave the same
   // outcomes on home and hospital and one more grounding failure on ruins.
   double min_relative_coverage = 0.0;
+  // A map ray stopped nearer than this is no range: the camera sees past
+  // what stands beside the robot (a door leaf at the drone's shoulder, the
+  // toilet seen past its hinge, 2.1 m farther, gen hospital_56).
+  double min_ray_range = 0.5;  // m
 };
 
 struct GroundingResult {
@@ -71,7 +75,8 @@ PartialView partial_view(const BoundingBox& box, int image_width, int image_heig
 //   crate before a stretcher; a door jamb beside the drone, whose points
 //   land around the edge of the box). When some cluster's points match the
 //   colour (at least kColourMatchShare of them), only such clusters are
-//   considered; otherwise all are.
+//   considered; otherwise those with at least kColourMajorityShare of them
+//   on it; otherwise all are.
 struct GroundingHints {
   std::optional<double> top_z;
   const hal::Image* image = nullptr;
@@ -85,6 +90,7 @@ struct GroundingHints {
   std::optional<hal::Pose> scan_pose;
 };
 constexpr double kColourMatchShare = 0.8;
+constexpr double kColourMajorityShare = 0.5;
 GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera, const hal::Pose& body,
                            const hal::LidarScan& scan, double lidar_mount_height, const GridMap& map,
                            const GroundingConfig& cfg, const GroundingHints& hints = {});

@@ -152,6 +152,9 @@ bool target_satisfied(const TaskTarget& t, const MissionEvidence& ev) {
     case TargetKind::Object: {
       const bool found = ev.object_found(t.object_class);
       if (!found) return false;
+      // "the 2 victims": that many reported (each robot's history holds one
+      // statement per distinct object, teammates' included).
+      if (t.count > 1 && ev.objects_found.at(t.object_class) < t.count) return false;
       // An object that stands for a place ("find a toilet": the restroom)
       // is found with its place: a robot has entered and labelled it.
       if (!t.room_type.empty() && !any_room_type_satisfies(t.room_type, ev.rooms_found)) return false;

@@ -46,7 +46,8 @@ struct MissionEvidence {
 MissionEvidence read_evidence(const std::vector<HistoryEntry>& history);
 
 // Whether one target of the instruction is accounted for by the evidence
-// (a plural target: at least one found). Operations must be done or waived.
+// (a plural target: at least one found, or as many as it counts: "the 2
+// victims"). Operations must be done or waived.
 bool target_satisfied(const TaskTarget& t, const MissionEvidence& ev);
 
 // The agent's my_current_observation says the exploration is over when it

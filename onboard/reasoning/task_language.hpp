@@ -37,6 +37,7 @@ struct TaskTarget {
   std::string room_type;
   std::string word;          // "survivor", "garage", "television"
   bool plural = false;       // plural noun or "all/every/each/several/N": more than one may exist
+  int count = 0;             // "the 2 victims", "both chairs": how many there are (0: not said)
   std::string colour;
   std::string operation;     // "" (locate only) | "pick_up" | "open_door" | "place"
   std::string support;       // "the book on the table": the class it rests on ("" any)

@@ -222,6 +222,23 @@ TEST(BuiltinMission, TerminationSingularAndPlural) {
   EXPECT_TRUE(builtin_termination(d).task_over);
 }
 
+// "all 2 victims": the instruction says how many; one found is not all, even
+// with nothing left to explore (gen ruins_54: one survivor found, the other
+// only glimpsed at an image edge, and the mission was declared over).
+TEST(BuiltinMission, TerminationWaitsForTheNumberTheTaskNames) {
+  TerminationRequest p{0, "Search for all 2 victims", {{0, "found person at (18.7, 13.4)"}},
+                       "In the corridor; no candidates left."};
+  auto r = builtin_termination(p);
+  EXPECT_FALSE(r.task_over);
+  EXPECT_NE(r.reason.find("victim"), std::string::npos) << r.reason;
+  p.key_action_history.push_back({1, "found person at (16.9, 6.1)"});
+  EXPECT_TRUE(builtin_termination(p).task_over);
+  TerminationRequest b{0, "Find both chairs", {{0, "found chair at (1.0, 1.0)"}}, "no candidates left"};
+  EXPECT_FALSE(builtin_termination(b).task_over);
+  b.key_action_history.push_back({0, "found chair at (4.0, 1.0)"});
+  EXPECT_TRUE(builtin_termination(b).task_over);
+}
+
 TEST(BuiltinMission, SummaryStatesCompletion) {
   TaskSummaryRequest s{0, "Find the clock and the garage", {{0, "found clock at (3.1, 4.0)"}}, {}};
   auto r = builtin_task_summary(s);

@@ -78,6 +78,20 @@ TEST(Vocabulary, SynonymsMapToClassesAndRooms) {
   EXPECT_EQ(m[0].kind, TargetKind::Room);
 }
 
+TEST(ParseInstruction, CountsTheTaskNames) {
+  for (const auto& [text, n] : std::vector<std::pair<std::string, int>>{{"Search for all 2 victims", 2},
+                                                                      {"Find the three survivors", 3},
+                                                                      {"Find both chairs", 2},
+                                                                      {"Look for 4 people in the ruins", 4},
+                                                                      {"Search the ruins for victims", 0},
+                                                                      {"Find all the survivors", 0},
+                                                                      {"Find the clock", 0}}) {
+    const auto s = parse_instruction(text);
+    ASSERT_EQ(s.targets.size(), 1u) << text;
+    EXPECT_EQ(s.targets[0].count, n) << text;
+  }
+}
+
 TEST(ParseInstruction, TableOfInstructions) {
   {
     auto s = parse_instruction("Find the clock and check the garage.");
