@@ -113,6 +113,29 @@ TEST(RoomSegmentation, WellInsideOnlyAwayFromTheDoorway) {
   EXPECT_FALSE(seg.well_inside(g, g.to_cell(0.5, 0.5), -1, 0.8));  // unknown
 }
 
+// Looking again from elsewhere: the nearest well-inside cell to the door
+// that is farther than the given distance from the places already looked
+// from; none when the room has no such cell.
+TEST(RoomSegmentation, NearestWellInsideAvoidsPlacesLookedFrom) {
+  GridMap g = two_rooms_with_door();
+  const RoomSegmentation seg = segment_rooms(g, RoomSegConfig{});
+  const int right = seg.label_at(g, g.to_cell(7.5, 3));
+  const RoomRegion& r = seg.rooms[static_cast<size_t>(right)];
+  const CellIndex from = g.to_cell(4.5, 3.0);  // outside, before the door
+  const auto first = seg.nearest_well_inside(g, r, from, 0.8, false);
+  ASSERT_TRUE(first.has_value());
+  const hal::Vec2 at = g.to_world(*first);
+  EXPECT_LT(at.x, 6.5) << "just inside the door";
+  const auto again = seg.nearest_well_inside(g, r, from, 0.8, false, {at}, 2.0);
+  ASSERT_TRUE(again.has_value());
+  const hal::Vec2 other = g.to_world(*again);
+  EXPECT_GT(std::hypot(other.x - at.x, other.y - at.y), 2.0);
+  EXPECT_EQ(seg.label_at(g, *again), right);
+  EXPECT_TRUE(seg.well_inside(g, *again, right, 0.8));
+  // The whole 5 x 4 m room within 4 m of its middle: nowhere else to look.
+  EXPECT_FALSE(seg.nearest_well_inside(g, r, from, 0.8, false, {{7.5, 3.0}}, 4.0).has_value());
+}
+
 TEST(RoomSegmentation, AWideOpeningJoinsRooms) {
   GridMap g = make_grid(12, 8);
   closed_room(g, 1, 1, 5, 5);

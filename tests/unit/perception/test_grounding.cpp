@@ -83,6 +83,22 @@ BoundingBox image_box(const hal::CameraInfo& cam, const hal::Pose& body, const B
   return box;
 }
 
+// A camera image of grey wall and floor; a box painted in one colour.
+hal::Image grey_image(const hal::CameraInfo& cam) {
+  hal::Image img;
+  img.width = cam.width;
+  img.height = cam.height;
+  img.rgb.assign(static_cast<size_t>(img.width * img.height * 3), 120);
+  return img;
+}
+void paint(hal::Image& img, const BoundingBox& b, hal::Rgb c) {
+  for (int v = std::max(0, b.y_min); v < std::min(img.height, b.y_max); ++v)
+    for (int u = std::max(0, b.x_min); u < std::min(img.width, b.x_max); ++u) {
+      uint8_t* p = img.at(u, v);
+      p[0] = c.r, p[1] = c.g, p[2] = c.b;
+    }
+}
+
 // The wall x in [5.0, 5.15], a clock on it facing the robot.
 const Box3 kWall{5.0, 5.15, -2.0, 8.0, 0.0, 2.5};
 const Box3 kClock{4.9, 5.0, 2.6, 3.0, 1.2, 1.6};
@@ -211,48 +227,101 @@ TEST(Grounding, AnOccluderAtTheBoxEdgeIsNotTheObject) {
   EXPECT_LT(n.range, 2.3) << n.position.x << "," << n.position.y;
 }
 
+// A stretcher 4 m ahead of the robot, a crate before its middle; the image
+// painted with the stretcher's box and the crate's over it.
+struct CrateBeforeStretcher {
+  hal::Pose body{0.5, 2.0, 0.0, 0.0};
+  hal::CameraInfo cam = camera(0);
+  Box3 stretcher{4.5, 4.9, 1.0, 3.0, 0.0, 0.9};
+  Box3 crate{2.5, 2.9, 1.8, 2.2, 0.0, 0.4};
+  hal::LidarScan scan = scan_scene(body, {kWall, stretcher, crate});
+  BoundingBox box = image_box(cam, body, stretcher);
+  BoundingBox crate_box = image_box(cam, body, crate);
+  hal::Image img = grey_image(cam);
+  CrateBeforeStretcher() {
+    paint(img, box, {255, 200, 0});
+    paint(img, crate_box, {170, 110, 0});
+  }
+};
+
 // A stretcher 4 m ahead with a crate standing before its middle (seen in a
 // generated hospital: the stretcher was grounded on what stood in front of
 // it). The box is the stretcher's; the crate's points, the nearest cluster,
 // fall on crate-coloured pixels, the stretcher's on its own colour, the one
 // on all four sides of the box. Without the image the nearest cluster wins.
 TEST(Grounding, AClusterOnAnotherColourThanTheBoxsObjectIsAnOccluder) {
-  const hal::Pose body{0.5, 2.0, 0.0, 0.0};
-  const auto cam = camera(0);
-  const Box3 stretcher{4.5, 4.9, 1.0, 3.0, 0.0, 0.9};
-  const Box3 crate{2.5, 2.9, 1.8, 2.2, 0.0, 0.4};
-  const auto scan = scan_scene(body, {kWall, stretcher, crate});
-  const auto box = image_box(cam, body, stretcher);
-  hal::Image img;
-  img.width = cam.width;
-  img.height = cam.height;
-  img.rgb.assign(static_cast<size_t>(img.width * img.height * 3), 120);  // grey wall and floor
-  auto paint = [&](const BoundingBox& b, hal::Rgb c) {
-    for (int v = std::max(0, b.y_min); v < std::min(img.height, b.y_max); ++v)
-      for (int u = std::max(0, b.x_min); u < std::min(img.width, b.x_max); ++u) {
-        uint8_t* p = img.at(u, v);
-        p[0] = c.r, p[1] = c.g, p[2] = c.b;
-      }
-  };
-  paint(box, {255, 200, 0});
-  const auto crate_box = image_box(cam, body, crate);
-  paint(crate_box, {170, 110, 0});
-  ASSERT_GT(crate_box.y_min, box.y_min) << "the crate is lower than the stretcher: not on every side";
-  const auto plain = ground_box(box, cam, body, scan, kLidarHeight, wall_map(), GroundingConfig{});
+  CrateBeforeStretcher f;
+  ASSERT_GT(f.crate_box.y_min, f.box.y_min) << "the crate is lower than the stretcher: not on every side";
+  const auto plain = ground_box(f.box, f.cam, f.body, f.scan, kLidarHeight, wall_map(), GroundingConfig{});
   ASSERT_TRUE(plain.ok);
   EXPECT_LT(plain.range, 2.6) << "the trap: the crate is the nearest cluster";
-  const auto r = ground_box(box, cam, body, scan, kLidarHeight, wall_map(), GroundingConfig{}, GroundingHints{{}, &img});
+  const auto r = ground_box(f.box, f.cam, f.body, f.scan, kLidarHeight, wall_map(), GroundingConfig{}, GroundingHints{{}, &f.img});
   ASSERT_TRUE(r.ok);
   EXPECT_FALSE(r.ray_fallback);
   std::printf("colour hint: (%.2f, %.2f) range %.2f (nearest cluster: %.2f)\n", r.position.x, r.position.y, r.range,
               plain.range);
   EXPECT_LT(dist(r.position, 4.6, 2.0), 0.3) << r.position.x << "," << r.position.y;
   // An image of another size is not used.
-  hal::Image small = img;
-  small.width = cam.width / 2;
-  EXPECT_NEAR(ground_box(box, cam, body, scan, kLidarHeight, wall_map(), GroundingConfig{}, GroundingHints{{}, &small})
+  hal::Image small = f.img;
+  small.width = f.cam.width / 2;
+  EXPECT_NEAR(ground_box(f.box, f.cam, f.body, f.scan, kLidarHeight, wall_map(), GroundingConfig{}, GroundingHints{{}, &small})
                   .range,
               plain.range, 1e-9);
+}
+
+// A stretcher with a crate before it, as in the test above, but the pixels
+// under a quarter of the stretcher's returns are not its colour (the edge of
+// a strip a few pixels wide: gen hospital_59, 6 of 8 returns on the
+// stretcher's colour, none of the hospital bed's before it). No cluster
+// reaches kColourMatchShare; the one mostly on the colour is still the
+// object, not the nearer crate.
+TEST(Grounding, AClusterMostlyOnTheObjectsColourBeatsAnOccluderOnNone) {
+  CrateBeforeStretcher f;
+  const GridMap map = wall_map();
+  const auto plain = ground_box(f.box, f.cam, f.body, f.scan, kLidarHeight, map, GroundingConfig{});
+  ASSERT_TRUE(plain.ok);
+  ASSERT_LT(plain.range, 2.6) << "the trap: the crate is the nearest cluster";
+  // A quarter of the stretcher's returns onto grey pixels.
+  int on = 0, total = 0;
+  const double c = std::cos(f.body.yaw), s = std::sin(f.body.yaw);
+  for (const auto& q : f.scan.points) {
+    const double wx = f.body.x + c * q.x - s * q.y, wy = f.body.y + s * q.x + c * q.y, wz = f.body.z + kLidarHeight + q.z;
+    if (wx < 4.45 || wx > 4.95 || wy < 1.0 || wy > 3.0 || wz < 0.05 || wz > 0.9) continue;  // on the stretcher
+    const auto ip = project_world_point(f.cam, f.body, wx, wy, wz);
+    if (!ip || ip->u < f.box.x_min || ip->u > f.box.x_max || ip->v < f.box.y_min || ip->v > f.box.y_max) continue;
+    uint8_t* p = f.img.at(std::clamp(static_cast<int>(ip->u), 0, f.cam.width - 1),
+                          std::clamp(static_cast<int>(ip->v), 0, f.cam.height - 1));
+    if (p[0] != 255 || p[1] != 200) continue;
+    if (++total % 4 == 0) p[0] = p[1] = p[2] = 120;
+    else ++on;
+  }
+  ASSERT_GT(total, 8);
+  ASSERT_LT(on, kColourMatchShare * total);
+  const auto r = ground_box(f.box, f.cam, f.body, f.scan, kLidarHeight, map, GroundingConfig{}, GroundingHints{{}, &f.img});
+  ASSERT_TRUE(r.ok);
+  std::printf("stretcher, %d of %d returns on its colour: range %.2f (crate %.2f)\n", on, total, r.range, plain.range);
+  EXPECT_LT(dist(r.position, 4.6, 2.0), 0.3) << r.position.x << "," << r.position.y;
+}
+
+// A drone beside an open door's leaf sees the object past the leaf's end:
+// the map ray along the box's bearing meets the leaf 0.3 m away. That is no
+// range (the toilet stood 2.1 m farther, gen hospital_56): the floor bound
+// places the object instead.
+TEST(Grounding, AMapRayStoppedBesideTheRobotIsNoRange) {
+  const hal::Pose body{1.0, 2.8, 1.2, 0.0};
+  const auto cam = camera(0);
+  const Box3 bag{3.3, 3.6, 2.65, 2.95, 0.0, 0.5};
+  const auto box = image_box(cam, body, bag);
+  GridMap map = wall_map();
+  map.set(map.to_cell(1.3, 2.8), Cell::Occupied);  // the leaf, 0.3 m ahead
+  const auto r = ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, map, GroundingConfig{});
+  ASSERT_TRUE(r.ok);
+  std::printf("map ray past a leaf beside the drone: range %.2f\n", r.range);
+  EXPECT_LT(dist(r.position, 3.45, 2.8), 0.35) << r.position.x << "," << r.position.y;
+  GroundingConfig near_ok;
+  near_ok.min_ray_range = 0;
+  EXPECT_LT(ground_box(box, cam, body, hal::LidarScan{}, kLidarHeight, map, near_ok).range, 0.5)
+      << "without the rule the leaf is the range";
 }
 
 // A drone sees a bag on the floor 7.6 m ahead over the top of a chair 3.4 m
