@@ -22,6 +22,23 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Checks of configured paths that never throw: a path the file system
+// refuses (too long, not permitted) is simply not there, and the
+// configuration error says so with its line (fuzzing found a prompts_dir of
+// 600 characters ending the daemon in std::filesystem::filesystem_error).
+bool path_exists(const fs::path& p) {
+  std::error_code ec;
+  return fs::exists(p, ec);
+}
+bool is_folder(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec);
+}
+bool is_file(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+
 const std::vector<std::string> kTopKeys{"id",          "name",     "hal", "team",    "sim",    "state_dir",
                                         "prompts_dir", "reasoner", "can", "sensors", "limits", "agent",
                                         "flight"};
@@ -105,7 +122,7 @@ struct Parser {
       r.get_int(t, "dds_domain", "team", c().team.dds_domain, kDomain);
       bool cres = false;
       c().team.cyclonedds_config = path_of(t, "cyclonedds_config", "team.cyclonedds_config", cres);
-      if (cres && !c().team.cyclonedds_config.empty() && !fs::is_regular_file(c().team.cyclonedds_config))
+      if (cres && !c().team.cyclonedds_config.empty() && !is_file(c().team.cyclonedds_config))
         r.error(t["cyclonedds_config"], "team.cyclonedds_config",
                 c().team.cyclonedds_config + " does not exist (config/cyclonedds.xml for loopback, "
                                              "config/cyclonedds-hosts.xml for separate hosts)");
@@ -116,14 +133,14 @@ struct Parser {
     }
     if (c().team.file.empty()) {
       for (const fs::path& p : {base_dir / "team.yaml", base_dir / ".." / "team.yaml"})
-        if (fs::exists(p)) {
+        if (path_exists(p)) {
           c().team.file = p.lexically_normal().string();
           break;
         }
       if (c().team.file.empty()) c().team.file = default_team_file();
     }
     if (!resolved) return;
-    if (!fs::exists(c().team.file)) {
+    if (!path_exists(c().team.file)) {
       r.error(t && t["file"] ? t["file"] : root, "team.file", c().team.file + " does not exist (the team file, config/team.yaml)");
       return;
     }
@@ -168,12 +185,12 @@ struct Parser {
       const char* sd = std::getenv("STATE_DIRECTORY");
       c().state_dir = std::string(sd && *sd ? sd : "/var/lib/dvlc") + "/" + c().name;
     }
-    if (resolved && fs::exists(c().state_dir) && !fs::is_directory(c().state_dir))
+    if (resolved && path_exists(c().state_dir) && !is_folder(c().state_dir))
       r.error(root["state_dir"] ? root["state_dir"] : root, "state_dir", c().state_dir + " exists but is not a folder");
     if (root["prompts_dir"]) {
       c().prompts_dir = path_of(root, "prompts_dir", "prompts_dir", resolved);
       if (!resolved) return;
-      if (!fs::is_directory(c().prompts_dir)) {
+      if (!is_folder(c().prompts_dir)) {
         r.error(root["prompts_dir"], "prompts_dir",
                 "folder " + c().prompts_dir + " is missing (prompts/ in the source tree, share/dvlc/prompts when installed)");
         return;
@@ -243,7 +260,7 @@ struct Parser {
     s.replay_file = path_of(n, "replay_file", "reasoner.replay_file", resolved);
     if (s.backend == ReasonerBackend::Replay) {
       if (s.replay_file.empty() && !n["replay_file"]) r.error(n, "reasoner.replay_file", "missing (required for backend replay): a transcript file");
-      else if (resolved && !fs::is_regular_file(s.replay_file))
+      else if (resolved && !is_file(s.replay_file))
         r.error(n["replay_file"], "reasoner.replay_file", s.replay_file + " does not exist (a transcript recorded with dvlc run --record)");
     }
   }
