@@ -126,13 +126,6 @@ const std::vector<Entry>& lexicon() {
 }
 
 bool is_quantifier_all(std::string_view w) { return w == "all" || w == "every" || w == "each"; }
-bool is_quantifier_many(std::string_view w) {
-  static constexpr std::string_view kMany[] = {"several", "many",  "multiple", "two",  "three", "four", "five",
-                                               "six",     "seven", "eight",    "nine", "ten",   "both", "some"};
-  if (std::find(std::begin(kMany), std::end(kMany), w) != std::end(kMany)) return true;
-  return !w.empty() && std::all_of(w.begin(), w.end(), ::isdigit) && w != "0" && w != "1";
-}
-
 // "two" .. "ten", "both", or digits: how many a quantifier says (0: none).
 int quantity(std::string_view w) {
   static constexpr std::string_view kWords[] = {"two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"};
@@ -141,6 +134,12 @@ int quantity(std::string_view w) {
   if (w == "both") return 2;
   if (w.empty() || w.size() > 3 || !std::all_of(w.begin(), w.end(), ::isdigit)) return 0;
   return std::atoi(std::string(w).c_str());
+}
+
+bool is_quantifier_many(std::string_view w) {
+  static constexpr std::string_view kMany[] = {"several", "many", "multiple", "some"};
+  if (std::find(std::begin(kMany), std::end(kMany), w) != std::end(kMany) || quantity(w) >= 2) return true;
+  return !w.empty() && std::all_of(w.begin(), w.end(), ::isdigit) && w != "0" && w != "1";
 }
 
 bool is_relation_word(std::string_view w) { return w == "on" || w == "from" || w == "off" || w == "atop"; }
@@ -479,7 +478,7 @@ TaskSpec parse_instruction(std::string_view text) {
     for (size_t back = 1; back <= 3 && back <= m.token; ++back) {
       const std::string& w = tokens[m.token - back];
       if (is_quantifier_all(w) || is_quantifier_many(w)) t.plural = true;
-      if (t.count == 0 && t.plural) t.count = quantity(w);
+      if (t.count == 0) t.count = quantity(w);
       if (w == "a" || w == "an" || w == "and" || w == "or") break;
     }
     const std::string_view o = op_at[m.token];
