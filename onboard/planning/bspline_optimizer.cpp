@@ -145,7 +145,7 @@ BsplineOptimizerResult optimize_bspline(const std::vector<hal::Vec2>& ctrl, int 
   for (int i = n - fixed_back; i < n; ++i) problem.SetParameterBlockConstant(q[i].data());
 
   ceres::Solver::Options opt;
-  opt.linear_solver_type = ceres::DENSE_QR;
+  opt.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   opt.max_num_iterations = cfg.max_iterations;
   opt.function_tolerance = cfg.function_tolerance;
   opt.num_threads = 1;

@@ -8,6 +8,7 @@
 //
 //   TickPool pool(2);
 //   pool.run(team.size(), [&](size_t k) { team[k].agent->tick(); });
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <exception>
@@ -41,6 +42,10 @@ class TickPool {
   const std::function<void(size_t)>* job_ = nullptr;
   size_t n_ = 0, next_ = 0, done_ = 0;
   unsigned long generation_ = 0;
+  // Mirrors of generation_ and of done_ == n_, read without the lock while
+  // a thread polls before sleeping (the lock stays the truth).
+  std::atomic<unsigned long> published_{0};
+  std::atomic<bool> all_done_{false};
   bool stop_ = false;
   std::exception_ptr error_;
 };
