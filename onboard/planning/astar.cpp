@@ -124,11 +124,49 @@ void inflate_grid(const GridMap& map, double radius, bool unknown_is_free, std::
     }
 }
 
+// Whether the straight line from a to b crosses no occupied cell of the map
+// (unknown ones do not count).
+static bool no_wall_between(const GridMap& map, CellIndex a, CellIndex b) {
+  const int n = 2 * std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
+  for (int i = 1; i <= n; ++i) {
+    const double s = double(i) / n;
+    const CellIndex c{static_cast<int>(std::lround(a.x + s * (b.x - a.x))), static_cast<int>(std::lround(a.y + s * (b.y - a.y)))};
+    if (map.at(c) == Cell::Occupied) return false;
+  }
+  return true;
+}
+
+// A point in open space (not on an obstacle) stands for a place to be: the
+// cell that stands in for it must be on its side of any wall (a goal in a
+// room just opened, still unknown inside, was snapped to the known floor
+// behind the room's wall, and the base drove round to the room next door).
+// A point on an obstacle (an object on a table) has no side, nor has one in
+// a pocket of unknown cells a little larger than an object (inside a box of
+// furniture): there the nearest reachable cell is the one to go to.
+static bool open_point(const GridMap& map, CellIndex c) {
+  constexpr size_t kPocketCells = 100;  // 1 m^2 at 0.1 m
+  if (!map.in_bounds(c) || map.at(c) == Cell::Occupied) return false;
+  if (map.at(c) == Cell::Free) return true;
+  std::vector<CellIndex> todo{c}, seen{c};
+  while (!todo.empty() && seen.size() < kPocketCells) {
+    const CellIndex q = todo.back();
+    todo.pop_back();
+    for (const CellIndex n : {CellIndex{q.x + 1, q.y}, CellIndex{q.x - 1, q.y}, CellIndex{q.x, q.y + 1}, CellIndex{q.x, q.y - 1}}) {
+      if (!map.in_bounds(n) || map.at(n) != Cell::Unknown) continue;
+      if (std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+      seen.push_back(n);
+      todo.push_back(n);
+    }
+  }
+  return seen.size() >= kPocketCells;
+}
+
 // Nearest traversable cell to c within max_dist; ties go to the cell nearer
 // `prefer` (the other end of the route).
 static std::optional<CellIndex> nearest_traversable(const GridMap& map, const std::vector<uint8_t>& grid, CellIndex c,
                                                     double max_dist, CellIndex prefer) {
   if (map.in_bounds(c) && grid[map.index(c)] != kBlocked) return c;
+  const bool same_side = open_point(map, c);
   const int r = static_cast<int>(std::ceil(max_dist / map.resolution()));
   std::optional<CellIndex> best;
   double best_d2 = 1e18, best_p2 = 1e18;
@@ -139,11 +177,11 @@ static std::optional<CellIndex> nearest_traversable(const GridMap& map, const st
       const double d2 = double(dx) * dx + double(dy) * dy;
       if (d2 * map.resolution() * map.resolution() > max_dist * max_dist + 1e-9) continue;
       const double p2 = double(n.x - prefer.x) * (n.x - prefer.x) + double(n.y - prefer.y) * (n.y - prefer.y);
-      if (d2 < best_d2 || (d2 == best_d2 && p2 < best_p2)) {
-        best_d2 = d2;
-        best_p2 = p2;
-        best = n;
-      }
+      if (!(d2 < best_d2 || (d2 == best_d2 && p2 < best_p2))) continue;
+      if (same_side && !no_wall_between(map, c, n)) continue;
+      best_d2 = d2;
+      best_p2 = p2;
+      best = n;
     }
   return best;
 }
@@ -215,7 +253,9 @@ std::optional<GridPath> Astar::plan(const GridMap& map, hal::Vec2 from, hal::Vec
     // pocket inside furniture. The closed set is that component, with
     // optimal costs (consistent heuristic); the nearest of its cells within
     // the snap radius of the requested goal stands in for it.
+    // Not behind a wall from a goal in open space (as nearest_traversable).
     const int r = static_cast<int>(std::ceil(kSnapRadius / res));
+    const bool same_side = open_point(map, to_c);
     double best_d2 = 1e18;
     bool any = false;
     for (int dy = -r; dy <= r; ++dy)
@@ -224,6 +264,7 @@ std::optional<GridPath> Astar::plan(const GridMap& map, hal::Vec2 from, hal::Vec
         if (!map.in_bounds(c) || !closed[map.index(c)]) continue;
         const double d2 = double(dx) * dx + double(dy) * dy;
         if (d2 * res * res > kSnapRadius * kSnapRadius + 1e-9 || d2 >= best_d2) continue;
+        if (same_side && !no_wall_between(map, to_c, c)) continue;
         best_d2 = d2;
         end = map.index(c);
         any = true;

@@ -218,6 +218,39 @@ TEST(Astar, GoalSnappingWithinOneMetre) {
   EXPECT_FALSE(a.plan(b, centre(b, 1, 0), centre(b, 20, 30)));
 }
 
+// Seen in a generated home (gen home_20): the garage just opened, unknown
+// inside, a goal in it 0.4 m from its side wall. Unknown is blocked for the
+// base, so the goal snapped to the nearest known floor: behind the wall, in
+// the room next door, where the base drove round to and "arrived".
+TEST(Astar, AGoalInOpenSpaceIsNotSnappedBehindAWall) {
+  // Columns 0-19 a room unknown inside, column 20 its wall, 21-39 known floor.
+  std::vector<std::string> rows(30, std::string(40, '.'));
+  for (auto& r : rows) {
+    for (int x = 0; x < 20; ++x) r[x] = '?';
+    r[20] = '#';
+  }
+  const GridMap m = make_map(rows, 0.1);
+  AstarConfig c;
+  c.inflation_radius = 0.45;
+  c.unknown_is_free = false;
+  Astar a(c);
+  const hal::Vec2 start = centre(m, 32, 15);
+  EXPECT_FALSE(a.plan(m, start, centre(m, 16, 15))) << "the goal's side of the wall has no floor to stand on";
+  // On the floor's side the same distance from the wall, it snaps as before.
+  const auto p = a.plan(m, start, centre(m, 24, 15));
+  ASSERT_TRUE(p);
+  EXPECT_GT(p->points.back().x, centre(m, 20, 15).x);
+  EXPECT_LE(std::hypot(p->points.back().x - centre(m, 24, 15).x, p->points.back().y - centre(m, 24, 15).y), 0.1 + 1e-9);
+  // Behind a wall where the goal's side is known floor too, the path ends
+  // on the goal's side (through a doorway at rows 0-4).
+  std::vector<std::string> two(30, std::string(40, '.'));
+  for (int r = 5; r < 30; ++r) two[r][20] = '#';
+  const GridMap t = make_map(two, 0.1);
+  const auto q = a.plan(t, start, centre(t, 18, 25));
+  ASSERT_TRUE(q);
+  EXPECT_LT(q->points.back().x, centre(t, 20, 25).x) << "ends on the goal's side of the wall";
+}
+
 TEST(Astar, UnreachableGoalNearAWallEndsOnTheStartSide) {
   // A closed room (walls all round), unknown space above its top wall. A
   // goal on the top wall snaps to the unknown side (nearer), which the start
