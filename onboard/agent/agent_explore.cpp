@@ -12,6 +12,7 @@
 #include "onboard/exploration/unseen_rooms.hpp"
 #include "onboard/mapping/minimap_legend.hpp"
 #include "onboard/perception/grounding.hpp"
+#include "onboard/reasoning/task_language.hpp"
 #include "onboard/mapping/minimap_renderer.hpp"
 #include "onboard/agent/agent_events.hpp"
 #include "onboard/reasoning/builtin_reasoner.hpp"
@@ -210,7 +211,7 @@ void Agent::explore_tick() {
       std::string here_type = "Unknown";
       for (const auto& r : classified_rooms_.rooms)
         if (r.id == in_room) here_type = r.area_type;
-      if (!room_check_ && (here_type == wanted || here_type == "Unknown") &&
+      if (!room_check_ && (here_type == "Unknown" || room_types_confusable(here_type, wanted)) &&
           classified_rooms_.well_inside(mapper_->grid(), here, in_room, kRoomCheckMarginM))
         start_room_check(wanted);
     }

@@ -5,7 +5,8 @@
 // So a robot that has entered the room it was sent to looks again: a fresh
 // panorama, classified on its own, must give the same type before the room is
 // reported. Where it does not, that type is not sought in that region again
-// (for kInconclusiveCheckS only when the panorama looked like nothing).
+// (for kInconclusiveCheckS only when the panorama looked like nothing, or
+// like a type the sought one is often taken for).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,6 +15,7 @@
 #include "onboard/agent/agent.hpp"
 #include "onboard/agent/scene_objects.hpp"
 #include "onboard/reasoning/reply_validator.hpp"
+#include "onboard/reasoning/task_language.hpp"
 
 namespace dvlc::onboard {
 
@@ -77,9 +79,11 @@ void Agent::on_room_check(const Json& reply) {
   const std::string seen = r.value->results.empty() ? "Unknown" : r.value->results.front().area_type;
   if (seen != check.type) {
     trace(cfg_.self.id, now_s(), "room check: not the %s (looks like %s)", check.type.c_str(), seen.c_str());
-    // "Unknown" is no answer (too little seen from here): this place is
-    // ruled out for a while, and the room is checked again from elsewhere.
-    const bool inconclusive = seen == "Unknown";
+    // "Unknown" is no answer (too little seen from here), and neither is a
+    // type the sought one is often taken for (a kitchen's table and chairs,
+    // its fridge out of view, look like a dining room): this place is ruled
+    // out for a while, and the room is checked again from elsewhere.
+    const bool inconclusive = seen == "Unknown" || room_types_confusable(seen, check.type);
     not_rooms_.push_back({check.type, check.at,
                           inconclusive ? now_s() + kInconclusiveCheckS : std::numeric_limits<double>::infinity()});
     return;

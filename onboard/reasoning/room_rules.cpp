@@ -111,8 +111,9 @@ std::string classify_objects(const std::vector<std::string>& classes, double wid
   }
   // Seats for a group without personal devices: a whiteboard makes it a
   // meeting room; a row of chairs with a plant, a waiting room; three or
-  // more at a table, a meeting room still; two at a table, a dining room
-  // (a kitchen's appliances outweigh it).
+  // more at a table, a meeting room still; one or two at a table, a dining
+  // room (a kitchen's appliances outweigh it; one photo names a class once,
+  // so a table and a chair are what a dining room's photo shows).
   if (!computer && whiteboard && table && chairs >= 2) {
     score["Meeting Room"] += 3;
     compat.push_back({"Meeting Room", "Office"});
@@ -122,7 +123,7 @@ std::string classify_objects(const std::vector<std::string>& classes, double wid
   } else if (!computer && table && chairs >= 3) {
     score["Meeting Room"] += 3;
     compat.push_back({"Meeting Room", "Kitchen", "Living Room", "Dining Room"});
-  } else if (!computer && table && chairs >= 2) {
+  } else if (!computer && table && chairs >= 1) {
     score["Dining Room"] += 3;
     compat.push_back({"Dining Room", "Kitchen", "Meeting Room", "Living Room"});
   }

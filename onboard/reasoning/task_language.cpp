@@ -244,6 +244,15 @@ bool room_type_satisfies(std::string_view wanted, std::string_view found) {
   return (wanted == "Bathroom" && found == "Toilet") || (wanted == "Toilet" && found == "Bathroom");
 }
 
+bool room_types_confusable(std::string_view a, std::string_view b) {
+  static constexpr std::pair<std::string_view, std::string_view> kPairs[] = {
+      {"Kitchen", "Dining Room"}, {"Dining Room", "Living Room"}};
+  if (a == b) return true;
+  return std::any_of(std::begin(kPairs), std::end(kPairs), [&](const auto& p) {
+    return (p.first == a && p.second == b) || (p.first == b && p.second == a);
+  });
+}
+
 bool any_room_type_satisfies(std::string_view wanted, const std::set<std::string>& found) {
   return std::any_of(found.begin(), found.end(), [&](const std::string& f) { return room_type_satisfies(wanted, f); });
 }

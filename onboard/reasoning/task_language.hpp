@@ -89,6 +89,11 @@ std::string observed_text(std::string_view statement);
 // ("a bathroom the patients can use" is a restroom; a home's bathroom has a
 // toilet).
 bool room_type_satisfies(std::string_view wanted, std::string_view found);
+// Whether a room seen as `a` may well be `b` seen in part: types whose rooms
+// hold the same furniture and often run into each other (a kitchen's table
+// and chairs without its appliances in view look like a dining room; a
+// dining room's table by a sofa, like a living room).
+bool room_types_confusable(std::string_view a, std::string_view b);
 // Whether any of `found` satisfies `wanted`.
 bool any_room_type_satisfies(std::string_view wanted, const std::set<std::string>& found);
 

@@ -72,3 +72,16 @@ TEST(UnseenBuildings, AllTwoVictimsMeansTwo) {
   EXPECT_LT(off(r, "survivor_1", 16.9, 6.12), 1.0);
   EXPECT_LT(off(r, "survivor_2", 18.83, 13.22), 1.0);
 }
+
+// "Look for the rucksack and check the dining room": a dining room 3.2 x
+// 8.8 m, a table and its two chairs, a plant. A photo names a class once, so
+// every view of it read "table, chair" (and the plant): one chair at a
+// table made no dining room, and no region was ever labelled one (failed,
+// no_valid_target, at 1150 s). One chair at a table now reads as a dining
+// room, and a check that sees a kitchen or a living room instead looks
+// again from elsewhere.
+TEST(UnseenBuildings, ADiningRoomWhosePhotosShowOneChairAtATable) {
+  const auto r = run("home_57.yaml");
+  EXPECT_TRUE(r["success"].get<bool>()) << r["failure_stage"].dump() << " missing " << r["missing"].dump();
+  EXPECT_LT(r["completion_time_s"].get<double>(), 400.0);
+}

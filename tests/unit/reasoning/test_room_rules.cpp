@@ -67,6 +67,13 @@ TEST(RoomRules, DiningLaundryWaitingAndReception) {
             "Bathroom");
   EXPECT_EQ(type_of(4, 4, {"cabinet,1,1", "crate,2,2", "crate,3,3"}), "Storage Room");
   EXPECT_EQ(type_of(5, 4, {"table,2,2", "chair,1,2", "chair,3,2", "plant,0,0"}), "Dining Room");
+  // Seen in a generated home (gen home_57): a photo names a class once, so
+  // a dining room's table with its two chairs, and its plant, read as one
+  // chair; the dining room was never found.
+  EXPECT_EQ(type_of(3.2, 5.5, {"table,19,6", "chair,19,5", "plant,19,0"}), "Dining Room");
+  EXPECT_EQ(type_of(4, 4, {"table,2,2", "chair,1,2", "refrigerator,0,0"}), "Kitchen")
+      << "with an appliance in view it is the kitchen's table";
+  EXPECT_EQ(type_of(4, 4, {"table,2,2", "chair,1,2", "sofa,0,0"}), "Living Room");
   EXPECT_EQ(type_of(6, 5, {"stove,1,1", "refrigerator,2,1", "sink,3,1", "table,2,3", "chair,1,3", "chair,3,3"}),
             "Kitchen")
       << "a kitchen's appliances outweigh its table and chairs";

@@ -224,6 +224,15 @@ TEST(Statements, ParseHistoryWordings) {
   EXPECT_FALSE(room_type_satisfies("", ""));
 }
 
+TEST(Statements, RoomTypesOftenTakenForEachOther) {
+  EXPECT_TRUE(room_types_confusable("Dining Room", "Kitchen"));
+  EXPECT_TRUE(room_types_confusable("Kitchen", "Dining Room"));
+  EXPECT_TRUE(room_types_confusable("Living Room", "Dining Room"));
+  EXPECT_FALSE(room_types_confusable("Kitchen", "Living Room"));
+  EXPECT_FALSE(room_types_confusable("Garage", "Corridor"));
+  EXPECT_FALSE(room_types_confusable("Bedroom", "Kitchen"));
+}
+
 TEST(Statements, ExplorationCompletePhrases) {
   EXPECT_TRUE(exploration_complete("In the hall; no candidates left."));
   EXPECT_TRUE(exploration_complete("I have explored everything"));
