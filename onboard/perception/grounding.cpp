@@ -17,6 +17,10 @@ namespace dvlc::onboard {
 
 namespace {
 constexpr double kMinFloorElevation = 0.05;  // rad below the horizon for a floor range
+// A cluster farther than the floor seen at the box's lower edge (with this
+// slack for the pose of the images against the sweep's) lies behind the
+// object: whatever it rests on is at most that far.
+constexpr double kFloorBoundFactor = 1.2, kFloorBoundMarginM = 0.3;
 // rad below (above, for a wall-mounted object) the horizon for a range from a
 // typical height: 10 cm of height error is then at most 0.66 m of range.
 constexpr double kMinPriorDepression = 0.15;
@@ -154,6 +158,11 @@ double pixel_elevation(const hal::CameraInfo& camera, double v) {
   return std::atan((0.5 * camera.height - (v + 0.5)) / focal_length(camera));
 }
 
+double pixel_elevation(const hal::CameraInfo& camera, double u, double v) {
+  const double f = focal_length(camera), side = 0.5 * camera.width - (u + 0.5);
+  return std::atan((0.5 * camera.height - (v + 0.5)) / std::hypot(f, side));
+}
+
 std::optional<ImagePoint> project_world_point(const hal::CameraInfo& camera, const hal::Pose& body, double x,
                                               double y, double z) {
   const CameraPoint p = to_camera(camera, body, x, y, z);
@@ -214,7 +223,7 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   const double centre_u = 0.5 * (box.x_min + box.x_max);  // continuous coordinates
   const double centre_v = 0.5 * (box.y_min + box.y_max);
   r.bearing = wrap_angle(body.yaw + camera.yaw_offset + pixel_bearing(camera, centre_u - 0.5));
-  const double elevation = pixel_elevation(camera, centre_v - 0.5);
+  const double elevation = pixel_elevation(camera, centre_u - 0.5, centre_v - 0.5);
   const double camera_z = body.z + camera.mount_height;
 
   // The frustum: world points whose projection falls inside the box.
@@ -260,12 +269,20 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
     };
     std::vector<Cluster> clusters;
     std::vector<double> cluster_range;  // median horizontal range of each kept cluster
+    // An object stands on something at most as far as the floor seen at
+    // its box's lower edge: a fire extinguisher below a drone's lowest ring,
+    // the wall behind it in its box (4.65 m for one 3.1 m away).
+    const double bottom = pixel_elevation(camera, centre_u - 0.5, box.y_max - 0.5);
+    const double floor_limit = bottom < -kMinFloorElevation
+                                   ? kFloorBoundFactor * camera_z / std::tan(-bottom) + kFloorBoundMarginM
+                                   : std::numeric_limits<double>::infinity();
     for (auto& cl : euclidean_clusters(cloud, tolerance, least)) {
       std::vector<double> ranges;
       ranges.reserve(cl.size());
       for (int i : cl) ranges.push_back(frustum_ranges[static_cast<size_t>(i)]);
       const double range = median(ranges);
       if (static_cast<int>(cl.size()) < needed(range)) continue;
+      if (range > floor_limit) continue;
       clusters.push_back({std::move(cl)});
       cluster_range.push_back(range);
     }
@@ -354,7 +371,7 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   // wall the ray reaches (seen: 9.8 m for a backpack 2.3 m away).
   auto hit = cast_map_ray(map, {body.x, body.y}, r.bearing, cfg.max_range);
   if (hit && std::hypot(hit->x - body.x, hit->y - body.y) < cfg.min_ray_range) hit.reset();
-  const double bottom = pixel_elevation(camera, box.y_max - 0.5);
+  const double bottom = pixel_elevation(camera, centre_u - 0.5, box.y_max - 0.5);
   double floor_range = std::numeric_limits<double>::infinity();
   if (bottom < -kMinFloorElevation) floor_range = camera_z / std::tan(-bottom);
   const double ray_range = hit ? std::hypot(hit->x - body.x, hit->y - body.y) : floor_range;
@@ -380,7 +397,7 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   // gen home_17's clock at 1.46 m, 4.4 m away) is placed the same way by its
   // top edge's elevation, whatever the ray met.
   if (top_z && hints.mounted && *top_z > camera_z) {
-    const double top = pixel_elevation(camera, box.y_min - 0.5);
+    const double top = pixel_elevation(camera, centre_u - 0.5, box.y_min - 0.5);
     if (top > kMinPriorDepression) {
       const double prior_range = (*top_z - camera_z) / std::tan(top);
       if (prior_range <= cfg.max_range) {
@@ -391,7 +408,7 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
     }
   }
   if (top_z && *top_z < camera_z) {
-    const double top = pixel_elevation(camera, box.y_min - 0.5);
+    const double top = pixel_elevation(camera, centre_u - 0.5, box.y_min - 0.5);
     if (top < -kMinPriorDepression) {
       // Peeking past an edge, the ray's range is only a lower bound: the
       // prior then stands, nearer or farther.

@@ -142,6 +142,16 @@ TEST(CameraModel, PixelBearingAndElevation) {
   EXPECT_NEAR(pixel_bearing(cam, p->u - 0.5), kPi / 6, 1e-9);
   EXPECT_NEAR(p->v, 120.0, 1e-9);
   EXPECT_FALSE(project_world_point(cam, body, 1 - 3 * std::cos(0.4), 2 - 3 * std::sin(0.4), 0.5).has_value());
+  // Off the centre column a row looks less steeply down: a point 40 degrees
+  // left, 3 m off and 1 m below the camera (camera height 0.5 here), its
+  // elevation read back from its pixel (gen home_14: a fire extinguisher at
+  // an image's edge, 7.1 m off, taken for 5.2 m off by its lower edge).
+  for (const double side : {0.0, 0.7, -0.7}) {
+    const auto q = project_world_point(cam, body, 1 + 3 * std::cos(0.4 + side), 2 + 3 * std::sin(0.4 + side), -0.5);
+    ASSERT_TRUE(q.has_value());
+    EXPECT_NEAR(pixel_elevation(cam, q->u - 0.5, q->v - 0.5), std::atan(-1.0 / 3.0), 1e-9) << side;
+  }
+  EXPECT_NEAR(pixel_elevation(cam, 159.5, 200.0), pixel_elevation(cam, 200.0), 1e-12) << "the same in the centre column";
 }
 
 TEST(Grounding, KnownBoxOnKnownWallWithinThirtyCentimetres) {
@@ -489,6 +499,34 @@ TEST(Grounding, FloorObjectWithoutPointsIsPlacedWhereItMeetsTheFloor) {
                             GroundingConfig{});
   ASSERT_TRUE(f.ok);
   EXPECT_NEAR(f.range, r.range, 1e-9);
+}
+
+// Seen in a generated hospital (gen hospital_2): a fire extinguisher 3.1 m
+// from a drone, below its lowest ring; in its box, seven returns of what
+// stood 4.65 m off (the sweep made a moment before the images, from
+// elsewhere). The object cannot be farther than the floor seen at its
+// box's lower edge: that cluster is not it.
+TEST(Grounding, AClusterFartherThanTheFloorAtTheBoxBottomIsNotTheObject) {
+  const hal::Pose body{1.0, 2.8, 1.2, 0.0};
+  const auto cam = camera(0);
+  const Box3 extinguisher{4.1, 4.4, 2.65, 2.95, 0.0, 0.6};
+  const auto box = image_box(cam, body, extinguisher);
+  // Eight returns 4.4 m out, 0.1-0.15 m above the floor: inside the box.
+  hal::LidarScan scan;
+  for (int k = 0; k < 8; ++k) {
+    const double b = pixel_bearing(cam, box.x_min + (k % 4 + 0.5) * box.width() / 4.0);
+    const double wz = 0.1 + 0.05 * (k / 4);
+    scan.points.push_back({static_cast<float>(4.4 * std::cos(b)), static_cast<float>(4.4 * std::sin(b)),
+                           static_cast<float>(wz - body.z - kLidarHeight)});
+  }
+  GroundingConfig cfg;
+  cfg.min_points = 5;
+  const auto r = ground_box(box, cam, body, scan, kLidarHeight, wall_map(), cfg);
+  ASSERT_TRUE(r.ok);
+  std::printf("floor bound: (%.3f, %.3f), range %.2f, ray fallback %d\n", r.position.x, r.position.y, r.range,
+              r.ray_fallback);
+  EXPECT_TRUE(r.ray_fallback) << "the 4.4 m cluster was taken";
+  EXPECT_LT(dist(r.position, 4.25, 2.8), 0.4) << r.position.x << "," << r.position.y;
 }
 
 // A cup on a counter (top at 0.85 m) 1.6 m ahead of a drone at 1.3 m: no
