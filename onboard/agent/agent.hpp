@@ -293,6 +293,7 @@ class Agent {
   bool lookahead_asked_ = false;
   std::optional<Json> lookahead_reply_;
   double last_perception_s_ = -1e9, last_rooms_s_ = -1e9, last_state_s_ = -1e9, last_delta_s_ = -1e9, last_summary_s_ = -1e9;
+  hal::Vec2 last_summary_at_{};  // where the last scene summary was asked for
   double last_termination_s_ = -1e9, last_candidates_sent_s_ = -1e9, wait_until_s_ = -1;
   size_t found_at_last_termination_ = 0;
   bool no_candidates_ = false;

@@ -55,6 +55,10 @@ struct AgentConfig {
   double state_period_s = 0.5;
   double map_delta_period_s = 1.0;
   double summary_period_s = 8.0;       // scene summaries (room descriptions)
+  // And sooner once the robot is this far from where it made the last one
+  // (0: by the period only): a drone crosses a small room between two
+  // periods, and a room nobody described is labelled by nothing.
+  double summary_distance_m = 3.0;
   double conflict_distance = 1.6;      // goals closer than this conflict (m)
   double same_target_distance = 1.8;   // two sightings closer than this are one target (m)
   double goal_timeout_s = 60.0;        // give up an exploration target after this

@@ -85,8 +85,11 @@ void Agent::perception_tick() {
     BlockedDoorRequest b{cfg_.self.id, cfg_.team, static_cast<int>(k), snap->images[k]};
     submit(make_request(cfg_.self.id, std::move(b)), Pending{PromptType::BlockedDoor, "door", static_cast<int>(k), snap});
   }
-  if (t - last_summary_s_ >= cfg_.summary_period_s && !in_flight("summary")) {
+  const double moved = std::hypot(snap->pose.x - last_summary_at_.x, snap->pose.y - last_summary_at_.y);
+  const bool far = cfg_.summary_distance_m > 0 && moved >= cfg_.summary_distance_m;
+  if ((t - last_summary_s_ >= cfg_.summary_period_s || far) && !in_flight("summary")) {
     last_summary_s_ = t;
+    last_summary_at_ = {snap->pose.x, snap->pose.y};
     // The scene description d_{i,t}: what this panorama shows, so no history
     // (a history line would put every found target into every room).
     TaskSummaryRequest s{cfg_.self.id, mission_, {}, snap->images};

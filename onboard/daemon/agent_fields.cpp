@@ -68,6 +68,7 @@ std::vector<AgentField> make_fields() {
       DVLC_FIELD("", state_period_s, "state_period_s", T::Double, Range::open_closed(0, 60), "s"),
       DVLC_FIELD("", map_delta_period_s, "map_delta_period_s", T::Double, Range::open_closed(0, 60), "s"),
       DVLC_FIELD("", summary_period_s, "summary_period_s", T::Double, Range::open_closed(0, 600), "s"),
+      DVLC_FIELD("", summary_distance_m, "summary_distance_m", T::Double, Range::closed(0, 100), "m"),
       DVLC_FIELD("", conflict_distance, "conflict_distance", T::Double, Range::closed(0, 20), "m"),
       DVLC_FIELD("", same_target_distance, "same_target_distance", T::Double, Range::closed(0, 20), "m"),
       DVLC_FIELD("", goal_timeout_s, "goal_timeout_s", T::Double, Range::open_closed(0, 3600), "s"),

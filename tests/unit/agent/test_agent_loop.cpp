@@ -131,6 +131,8 @@ struct MissionRun {
   // When set and true for (robot, t), that robot's agent is not ticked: it
   // neither sees nor says anything (a hung or killed daemon); its body holds.
   std::function<bool(int, double)> silenced;
+  // Applied to each robot's configuration before its agent is made.
+  std::function<void(onboard::AgentConfig&)> tweak;
 
   bool all_done() const {
     return std::all_of(agents.begin(), agents.end(), [](const auto& a) { return a->done(); });
@@ -168,7 +170,9 @@ struct MissionRun {
       robots.push_back(sim::SimRobot::create(*world, scfg));
       reasoners.push_back(std::make_unique<test::ScriptedReasoner>(script, clock, id));
       links.push_back(std::make_unique<onboard::MemoryTeamLink>(*bus, id));
-      agents.push_back(std::make_unique<onboard::Agent>(config_for(id, scenario, grid), robots.back()->hal(),
+      onboard::AgentConfig cfg = config_for(id, scenario, grid);
+      if (tweak) tweak(cfg);
+      agents.push_back(std::make_unique<onboard::Agent>(cfg, robots.back()->hal(),
                                                         *reasoners.back(), *links.back(),
                                                         [this](const AgentEvent& e) { on_event(e); }));
     }
@@ -524,4 +528,33 @@ TEST(AgentLoop, TheBodyMovesWhileTheExplorationChoiceIsPending) {
                           << " s";
   }
   check_explore(r);  // the picks delivered are still the goals taken
+}
+
+// Scene summaries (the room descriptions) come every summary_period_s, and
+// sooner where the robot has gone summary_distance_m since the last one: a
+// drone at 2 m/s crosses a small room between two periods.
+TEST(AgentLoop, ASceneIsDescribedOnceTheRobotHasGoneTheSummaryDistance) {
+  auto summaries = [](double distance_m, double& flown_m) {
+    MissionRun r;
+    r.tweak = [distance_m](onboard::AgentConfig& c) { c.summary_distance_m = distance_m; };
+    r.build();
+    r.run();
+    int n = 0;
+    flown_m = 0;
+    for (int robot = 0; robot < 2; ++robot) {
+      for (const auto& e : r.script.log) n += e.robot == robot && e.type == PromptType::TaskSummary;
+      const auto& tr = r.track.at(robot);
+      for (size_t i = 1; i < tr.size(); ++i) flown_m += dist(tr[i - 1].second, tr[i].second);
+    }
+    return n;
+  };
+  double flown_period = 0, flown_distance = 0;
+  const int by_period = summaries(0.0, flown_period);
+  if (HasFatalFailure()) return;
+  const int with_distance = summaries(onboard::AgentConfig{}.summary_distance_m, flown_distance);
+  if (HasFatalFailure()) return;
+  // The same flights (the summaries steer nothing here), about 20 m for
+  // each drone in 35 s: a third more summaries or better.
+  EXPECT_NEAR(flown_period, flown_distance, 1e-6);
+  EXPECT_GE(3 * with_distance, 4 * by_period) << by_period << " by the period, " << with_distance << " with the distance";
 }
