@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 
 #include "onboard/reasoning/builtin_reasoner.hpp"
 #include "onboard/reasoning/validating_reasoner.hpp"
@@ -251,7 +253,24 @@ json FaultSession::report(const json& timeline, const sim::Scenario& sc, const s
       injected["model_answers"] = {{"before", before}, {"during", during}, {"after", after}};
       injected["steps_during_outage"] = steps_during;
       injected["model_resumed_after_s"] = resumed < 0 ? json() : json(r1(resumed));
-      checks["kept_exploring"] = stepping.size() == agents.size();  // every robot took steps meanwhile
+      // Every robot took steps meanwhile, or was carrying out a teammate's
+      // job (accepted before the outage, not done before its end: a door
+      // the manipulator was sent to open takes no exploration step).
+      std::map<int, double> on_job;  // robot -> since when
+      for (const auto& e : timeline) {
+        const double t = e["t"].get<double>();
+        if (t >= to || !e.contains("robot")) continue;
+        const int robot = e["robot"].get<int>();
+        if (is(e, "assist_accept")) on_job[robot] = t;
+        else if (is(e, "assist_done") || is(e, "door_opened")) on_job.erase(robot);
+      }
+      std::set<int> busy;
+      for (const auto& [robot, since] : on_job)
+        if (since <= from) busy.insert(robot);
+      injected["on_a_job_during_outage"] = busy;
+      std::set<int> working = stepping;
+      working.insert(busy.begin(), busy.end());
+      checks["kept_exploring"] = working.size() == agents.size();
       checks["resumed_model"] = after > 0;
     } else if (first_fail >= 0) {
       f["detect_s"] = 0.0;  // the validator sees each bad reply as it arrives
