@@ -57,8 +57,11 @@ struct AgentConfig {
   double summary_period_s = 8.0;       // scene summaries (room descriptions)
   // And sooner once the robot is this far from where it made the last one
   // (0: by the period only): a drone crosses a small room between two
-  // periods, and a room nobody described is labelled by nothing.
-  double summary_distance_m = 3.0;
+  // periods, and a room nobody described is labelled by nothing. Off by
+  // default: at 3 m it labelled gen home_19's kitchen 50 s sooner, but made
+  // the hand-made ruins 84.9 -> 166.2 s and home 123.5 -> 136.2 s, and
+  // helped the greedy baseline more than dvlc over gen 1-20.
+  double summary_distance_m = 0.0;
   double conflict_distance = 1.6;      // goals closer than this conflict (m)
   double same_target_distance = 1.8;   // two sightings closer than this are one target (m)
   double goal_timeout_s = 60.0;        // give up an exploration target after this

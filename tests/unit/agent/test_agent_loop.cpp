@@ -531,8 +531,9 @@ TEST(AgentLoop, TheBodyMovesWhileTheExplorationChoiceIsPending) {
 }
 
 // Scene summaries (the room descriptions) come every summary_period_s, and
-// sooner where the robot has gone summary_distance_m since the last one: a
-// drone at 2 m/s crosses a small room between two periods.
+// sooner where the robot has gone summary_distance_m since the last one (set
+// in the YAML; off by default): a drone at 2 m/s crosses a small room
+// between two periods.
 TEST(AgentLoop, ASceneIsDescribedOnceTheRobotHasGoneTheSummaryDistance) {
   auto summaries = [](double distance_m, double& flown_m) {
     MissionRun r;
@@ -551,7 +552,7 @@ TEST(AgentLoop, ASceneIsDescribedOnceTheRobotHasGoneTheSummaryDistance) {
   double flown_period = 0, flown_distance = 0;
   const int by_period = summaries(0.0, flown_period);
   if (HasFatalFailure()) return;
-  const int with_distance = summaries(onboard::AgentConfig{}.summary_distance_m, flown_distance);
+  const int with_distance = summaries(3.0, flown_distance);
   if (HasFatalFailure()) return;
   // The same flights (the summaries steer nothing here), about 20 m for
   // each drone in 35 s: a third more summaries or better.
