@@ -224,6 +224,7 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   const double centre_v = 0.5 * (box.y_min + box.y_max);
   r.bearing = wrap_angle(body.yaw + camera.yaw_offset + pixel_bearing(camera, centre_u - 0.5));
   const double elevation = pixel_elevation(camera, centre_u - 0.5, centre_v - 0.5);
+  const double bottom = pixel_elevation(camera, centre_u - 0.5, box.y_max - 0.5);  // the box's lower edge
   const double camera_z = body.z + camera.mount_height;
 
   // The frustum: world points whose projection falls inside the box.
@@ -272,7 +273,6 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
     // An object stands on something at most as far as the floor seen at
     // its box's lower edge: a fire extinguisher below a drone's lowest ring,
     // the wall behind it in its box (4.65 m for one 3.1 m away).
-    const double bottom = pixel_elevation(camera, centre_u - 0.5, box.y_max - 0.5);
     const double floor_limit = bottom < -kMinFloorElevation
                                    ? kFloorBoundFactor * camera_z / std::tan(-bottom) + kFloorBoundMarginM
                                    : std::numeric_limits<double>::infinity();
@@ -371,7 +371,6 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
   // wall the ray reaches (seen: 9.8 m for a backpack 2.3 m away).
   auto hit = cast_map_ray(map, {body.x, body.y}, r.bearing, cfg.max_range);
   if (hit && std::hypot(hit->x - body.x, hit->y - body.y) < cfg.min_ray_range) hit.reset();
-  const double bottom = pixel_elevation(camera, centre_u - 0.5, box.y_max - 0.5);
   double floor_range = std::numeric_limits<double>::infinity();
   if (bottom < -kMinFloorElevation) floor_range = camera_z / std::tan(-bottom);
   const double ray_range = hit ? std::hypot(hit->x - body.x, hit->y - body.y) : floor_range;
