@@ -154,10 +154,6 @@ double pixel_bearing(const hal::CameraInfo& camera, double u) {
   return std::atan((0.5 * camera.width - (u + 0.5)) / focal_length(camera));
 }
 
-double pixel_elevation(const hal::CameraInfo& camera, double v) {
-  return std::atan((0.5 * camera.height - (v + 0.5)) / focal_length(camera));
-}
-
 double pixel_elevation(const hal::CameraInfo& camera, double u, double v) {
   const double f = focal_length(camera), side = 0.5 * camera.width - (u + 0.5);
   return std::atan((0.5 * camera.height - (v + 0.5)) / std::hypot(f, side));

@@ -108,9 +108,6 @@ GroundingResult ground_box(const BoundingBox& box, const hal::CameraInfo& camera
 double focal_length(const hal::CameraInfo& camera);
 // Pixel column -> bearing relative to the camera axis (pinhole).
 double pixel_bearing(const hal::CameraInfo& camera, double u);
-// Pixel row -> elevation relative to the camera axis (horizontal), in the
-// centre column.
-double pixel_elevation(const hal::CameraInfo& camera, double v);
 // Pixel (u, v) -> elevation of its ray above the horizontal plane (pinhole:
 // away from the centre column a row looks less steeply up or down, by the
 // cosine of the pixel's bearing; 30 % at 40 degrees off the axis).

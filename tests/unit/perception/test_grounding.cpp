@@ -133,8 +133,8 @@ TEST(CameraModel, PixelBearingAndElevation) {
   EXPECT_NEAR(pixel_bearing(cam, -0.5), kPi / 4, 1e-12);
   EXPECT_NEAR(pixel_bearing(cam, 319.5), -kPi / 4, 1e-12);
   EXPECT_NEAR(pixel_bearing(cam, 0), std::atan(159.5 / 160.0), 1e-12);
-  EXPECT_NEAR(pixel_elevation(cam, 119.5), 0.0, 1e-12);
-  EXPECT_GT(pixel_elevation(cam, 0), 0.0);  // up is positive
+  EXPECT_NEAR(pixel_elevation(cam, 159.5, 119.5), 0.0, 1e-12);
+  EXPECT_GT(pixel_elevation(cam, 159.5, 0), 0.0);  // up is positive
   // Projection and bearing agree: a point 30 degrees left of the axis.
   const hal::Pose body{1, 2, 0, 0.4};
   const auto p = project_world_point(cam, body, 1 + 3 * std::cos(0.4 + kPi / 6), 2 + 3 * std::sin(0.4 + kPi / 6), 0.5);
@@ -151,7 +151,7 @@ TEST(CameraModel, PixelBearingAndElevation) {
     ASSERT_TRUE(q.has_value());
     EXPECT_NEAR(pixel_elevation(cam, q->u - 0.5, q->v - 0.5), std::atan(-1.0 / 3.0), 1e-9) << side;
   }
-  EXPECT_NEAR(pixel_elevation(cam, 159.5, 200.0), pixel_elevation(cam, 200.0), 1e-12) << "the same in the centre column";
+  EXPECT_NEAR(pixel_elevation(cam, 159.5, 200.0), std::atan((120.0 - 200.5) / 160.0), 1e-12) << "the centre column's";
 }
 
 TEST(Grounding, KnownBoxOnKnownWallWithinThirtyCentimetres) {
